@@ -1,0 +1,80 @@
+cmake_minimum_required(VERSION 3.25)
+project(dualcap VERSION 0.1.0
+        DESCRIPTION "Impact-based capture of a spinning target by a dual-arm space robot, as FMI 2.0 co-simulation units"
+        LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Every static library ends up inside an FMU shared object: position independent,
+# and hidden by default so that a binary exports only what it marks for export.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_CXX_VISIBILITY_PRESET hidden)
+set(CMAKE_C_VISIBILITY_PRESET hidden)
+set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
+
+option(DUALCAP_WERROR "Treat compiler warnings as errors" OFF)
+option(DUALCAP_BUILD_TESTS "Build the test suites" ON)
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(DUALCAP_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+# ---- Dependencies: Debian 12 packages only; each failure names the package to install.
+function(dualcap_missing what package)
+  message(FATAL_ERROR "dualcap: ${what} not found. Install the Debian package '${package}' "
+                      "(or run: sudo .ci/install-deps).")
+endfunction()
+
+find_package(Eigen3 3.4 QUIET NO_MODULE)
+if(NOT Eigen3_FOUND)
+  dualcap_missing("Eigen 3.4" libeigen3-dev)
+endif()
+
+# SUNDIALS' own CMake package drags in MPI, PETSc and OpenMP; the static archives of the
+# integrator packages are self-contained (they carry NVECTOR_SERIAL and the dense solvers),
+# so they are linked directly. Static, because they go inside the FMU binaries.
+find_path(SUNDIALS_INCLUDE_DIR sundials/sundials_context.h)
+find_library(SUNDIALS_CVODE_STATIC libsundials_cvode.a)
+find_library(SUNDIALS_ARKODE_STATIC libsundials_arkode.a)
+if(NOT SUNDIALS_INCLUDE_DIR OR NOT SUNDIALS_CVODE_STATIC OR NOT SUNDIALS_ARKODE_STATIC)
+  dualcap_missing("SUNDIALS 6.4 (headers and static CVODE/ARKODE archives)" libsundials-dev)
+endif()
+file(STRINGS "${SUNDIALS_INCLUDE_DIR}/sundials/sundials_config.h" _sundials_version
+     REGEX "#define SUNDIALS_VERSION ")
+if(NOT _sundials_version MATCHES "\"6\\.")
+  message(FATAL_ERROR "dualcap: SUNDIALS 6.x required, found ${_sundials_version} (Debian 12: libsundials-dev)")
+endif()
+add_library(dualcap_sundials INTERFACE)
+target_include_directories(dualcap_sundials SYSTEM INTERFACE "${SUNDIALS_INCLUDE_DIR}")
+target_link_libraries(dualcap_sundials INTERFACE "${SUNDIALS_CVODE_STATIC}" "${SUNDIALS_ARKODE_STATIC}" m)
+
+find_package(libzip QUIET CONFIG)
+if(NOT libzip_FOUND)
+  dualcap_missing("libzip" libzip-dev)
+endif()
+find_package(tinyxml2 QUIET CONFIG)
+if(NOT tinyxml2_FOUND)
+  dualcap_missing("tinyxml2" libtinyxml2-dev)
+endif()
+find_package(Threads REQUIRED)
+
+# ---- The architecture: one folder per concept.
+add_subdirectory(plant)       # robot + target rigid-body dynamics (Eq. 1), SUNDIALS integration
+add_subdirectory(contact)     # tip-target contact (Eqs. 2-9), target-base distance
+add_subdirectory(controller)  # path tracking (Eqs. 10-22), capture sequence (Sec. 4.2)
+add_subdirectory(fmus)        # FMI 2.0 co-simulation export layer and the three units
+add_subdirectory(master)      # FMI 2.0 importer, systems, CLI `dualcap`
+
+if(DUALCAP_BUILD_TESTS)
+  find_package(GTest QUIET)
+  if(NOT GTest_FOUND)
+    dualcap_missing("GoogleTest" libgtest-dev)
+  endif()
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,1 @@
+# master: see issue 4

@@ -1,0 +1,75 @@
+// Time integration of robot + target over a communication interval with the inputs held
+// constant, by SUNDIALS. One instance owns its own SUNContext: instances are independent
+// and may run on different threads.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "dualcap/plant/robot_model.hpp"
+#include "dualcap/plant/state.hpp"
+
+namespace dualcap::plant {
+
+enum class IntegratorMethod {
+  cvode_adams,  // CVODE, Adams-Moulton with functional iteration
+  cvode_bdf,    // CVODE, BDF with Newton and a dense linear solver
+  arkode_erk,   // ARKODE ERKStep, explicit adaptive Runge-Kutta
+};
+
+struct IntegratorSettings {
+  IntegratorMethod method = IntegratorMethod::arkode_erk;
+  double relative_tolerance = 1e-8;
+  double absolute_tolerance = 1e-10;
+  long max_internal_steps = 100000;  // per advance() call
+  void validate() const;             // throws std::invalid_argument naming the field
+};
+
+// Everything needed to continue bit-exactly from a point: the inputs jump at every
+// communication point, so the solver restarts there anyway and its history is not state.
+struct IntegratorSnapshot {
+  double time = 0.0;
+  PlantState state;
+  PlantInputs inputs;
+  double next_step_hint = 0.0;  // initial internal step for the next interval (0 = solver's own)
+};
+
+struct AdvanceResult {
+  bool ok = true;
+  double reached_time = 0.0;  // last time the solution is valid at (== requested end when ok)
+  std::string message;        // solver's failure in words when !ok
+  long rhs_evaluations = 0;   // during this call
+};
+
+class PlantIntegrator {
+ public:
+  PlantIntegrator(const PlantParameters& params, const IntegratorSettings& settings);
+  ~PlantIntegrator();
+  PlantIntegrator(const PlantIntegrator&) = delete;
+  PlantIntegrator& operator=(const PlantIntegrator&) = delete;
+  PlantIntegrator(PlantIntegrator&&) noexcept;
+  PlantIntegrator& operator=(PlantIntegrator&&) noexcept;
+
+  void reset(double time, const PlantState& state);
+  void set_inputs(const PlantInputs& inputs);
+  // Integrates from time() to end_time (> time()) with the current inputs; no allocation.
+  AdvanceResult advance(double end_time);
+
+  double time() const;
+  const PlantState& state() const;
+  const PlantInputs& inputs() const;
+  const RobotModel& model() const;
+
+  IntegratorSnapshot snapshot() const;
+  void restore(const IntegratorSnapshot& snapshot);  // re-initialises the solver
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Right-hand side of the first-order system y = [q; qdot], for tests and the monolithic reference.
+void plant_derivative(const RobotModel& model, const PlantInputs& inputs, const PlantState& state,
+                      RobotKinematics& scratch, PlantVector& qddot);
+
+}  // namespace dualcap::plant

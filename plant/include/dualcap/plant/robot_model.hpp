@@ -1,0 +1,69 @@
+// Kinematics and dynamics of the planar free-floating dual-arm robot (Eq. 1).
+#pragma once
+
+#include <array>
+
+#include <Eigen/Core>
+
+#include "dualcap/plant/parameters.hpp"
+#include "dualcap/plant/state.hpp"
+
+namespace dualcap::plant {
+
+using TipJacobian = Eigen::Matrix<double, 3, kRobotDof>;  // rows: vx, vy, omega of the tip
+
+struct TipKinematics {
+  BodyState2 pose_twist;  // tip-sphere centre; angle and angular velocity of link 3
+  TipJacobian jacobian = TipJacobian::Zero();  // [J_b^k  J_m^k] over the robot coordinates
+  Eigen::Vector3d bias_acceleration = Eigen::Vector3d::Zero();  // Jdot * qdot
+};
+
+// Everything one evaluation at (q, qdot) yields; filled in place, no allocation.
+struct RobotKinematics {
+  RobotMatrix mass_matrix = RobotMatrix::Identity();  // H of Eq. (1), robot part
+  RobotVector velocity_terms = RobotVector::Zero();   // c of Eq. (1)
+  std::array<TipKinematics, kArms> tips{};
+  // Joint positions for drawing: shoulder, elbow, wrist, tip-sphere centre.
+  std::array<std::array<Vec2, kLinksPerArm + 1>, kArms> joints{};
+  std::array<Vec2, 4> base_corners{};
+};
+
+struct Momentum {
+  Vec2 linear = Vec2::Zero();  // kg m/s
+  double angular = 0.0;        // kg m^2/s about the inertial origin
+};
+
+// Generalized Jacobian of the free-floating robot (Umetani & Yoshida): hand twists of both arms
+// as functions of the joint rates at the current generalized base momentum.
+//   xdot_h = J* phidot + drift,   J* = J_m - J_b H_b^-1 H_bm,   drift = J_b H_b^-1 M_b
+struct GeneralizedJacobian {
+  Eigen::Matrix<double, 6, kArmDof> jstar = Eigen::Matrix<double, 6, kArmDof>::Zero();
+  Eigen::Matrix<double, 6, 1> drift = Eigen::Matrix<double, 6, 1>::Zero();
+};
+
+class RobotModel {
+ public:
+  explicit RobotModel(const PlantParameters& params);  // validates, throws std::invalid_argument
+
+  const PlantParameters& parameters() const { return params_; }
+
+  void evaluate(const RobotVector& q, const RobotVector& qdot, RobotKinematics& out) const;
+
+  // Eq. (1) solved for the robot accelerations with an LDLT factorisation of H.
+  RobotVector forward_dynamics(const RobotKinematics& kin, const JointVector& joint_torque,
+                               const std::array<Wrench2, kArms>& tip_wrench) const;
+
+  Momentum momentum(const RobotVector& q, const RobotVector& qdot) const;
+  double kinetic_energy(const RobotKinematics& kin, const RobotVector& qdot) const;
+  GeneralizedJacobian generalized_jacobian(const RobotKinematics& kin, const RobotVector& qdot) const;
+
+ private:
+  PlantParameters params_;
+};
+
+// Target disc: free rigid body under the contact wrench.
+Eigen::Vector3d target_acceleration(const TargetParameters& target, const Wrench2& wrench);
+Momentum target_momentum(const TargetParameters& target, const BodyState2& state);
+double target_kinetic_energy(const TargetParameters& target, const BodyState2& state);
+
+}  // namespace dualcap::plant

@@ -1,0 +1,57 @@
+// Generalized coordinates of the robot + target system.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "dualcap/plant/parameters.hpp"
+
+namespace dualcap::plant {
+
+// Robot: base (x, y, theta) then arm 1 joints (phi1_1..3) then arm 2 joints (phi2_1..3).
+inline constexpr int kRobotDof = 3 + kArms * kLinksPerArm;  // 9
+inline constexpr int kArmDof = kArms * kLinksPerArm;        // 6
+// Whole plant: robot then target (x, y, theta).
+inline constexpr int kPlantDof = kRobotDof + 3;  // 12
+
+using RobotVector = Eigen::Matrix<double, kRobotDof, 1>;
+using RobotMatrix = Eigen::Matrix<double, kRobotDof, kRobotDof>;
+using JointVector = Eigen::Matrix<double, kArmDof, 1>;
+using PlantVector = Eigen::Matrix<double, kPlantDof, 1>;
+
+namespace index {
+inline constexpr int base_x = 0;
+inline constexpr int base_y = 1;
+inline constexpr int base_theta = 2;
+inline constexpr int arm1 = 3;  // first joint of arm 1
+inline constexpr int arm2 = 6;  // first joint of arm 2
+inline constexpr int target_x = 9;
+inline constexpr int target_y = 10;
+inline constexpr int target_theta = 11;
+inline constexpr int arm(int k) { return arm1 + kLinksPerArm * k; }
+}  // namespace index
+
+struct PlantState {
+  PlantVector q = PlantVector::Zero();
+  PlantVector qdot = PlantVector::Zero();
+
+  auto robot_q() const { return q.head<kRobotDof>(); }
+  auto robot_qdot() const { return qdot.head<kRobotDof>(); }
+  BodyState2 target() const {
+    return {{q[index::target_x], q[index::target_y]}, q[index::target_theta],
+            {qdot[index::target_x], qdot[index::target_y]}, qdot[index::target_theta]};
+  }
+};
+
+// Table 2 (NOTES.md §2): base at the origin, joint angles phi1 = [78 -90 -78] deg,
+// phi2 = [-78 90 78] deg, target at the midpoint between the tips, spinning at omega_t.
+// All velocities zero; the controller sets the initial hand velocities (see controller/).
+PlantState paper_initial_state(const PlantParameters& params, double target_spin = 3.0);
+
+// External inputs held constant over an integration interval.
+struct PlantInputs {
+  JointVector joint_torque = JointVector::Zero();  // N m, arm 1 joints then arm 2 joints
+  std::array<Wrench2, kArms> tip_wrench{};         // on each tip, moment about the tip-sphere centre
+  Wrench2 target_wrench{};                         // on the target, moment about its centre of mass
+};
+
+}  // namespace dualcap::plant
