@@ -56,10 +56,4 @@ class CaptureController {
   ControllerOutputs out_;
 };
 
-// Joint rates that give hand velocities (+V_h, 0) and (-V_h, 0) with zero hand rotation and
-// zero total robot momentum, and the base velocity that goes with them (NOTES.md §2, our choice:
-// the run starts in the approach phase rather than from rest). Returns the robot qdot.
-plant::RobotVector initial_robot_velocity(const plant::RobotModel& model, const plant::RobotVector& q,
-                                          double approach_speed);
-
 }  // namespace dualcap::controller

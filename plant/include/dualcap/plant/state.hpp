@@ -43,9 +43,12 @@ struct PlantState {
 };
 
 // Table 2 (NOTES.md §2): base at the origin, joint angles phi1 = [78 -90 -78] deg,
-// phi2 = [-78 90 78] deg, target at the midpoint between the tips, spinning at omega_t.
-// All velocities zero; the controller sets the initial hand velocities (see controller/).
-PlantState paper_initial_state(const PlantParameters& params, double target_spin = 3.0);
+// phi2 = [-78 90 78] deg, target at the midpoint between the tips, at rest, spinning at omega_t.
+// approach_speed = V_h > 0 starts the robot in the approach phase (our choice, NOTES.md §2):
+// joint and base rates that give hand 1 (+V_h, 0) and hand 2 (-V_h, 0) with zero hand rotation
+// and zero total robot momentum (J* phidot = xdot_h, drift = 0). V_h = 0: robot at rest.
+PlantState paper_initial_state(const PlantParameters& params, double target_spin = 3.0,
+                               double approach_speed = 0.0);
 
 // External inputs held constant over an integration interval.
 struct PlantInputs {
