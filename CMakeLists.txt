@@ -53,10 +53,15 @@ add_library(dualcap_sundials INTERFACE)
 target_include_directories(dualcap_sundials SYSTEM INTERFACE "${SUNDIALS_INCLUDE_DIR}")
 target_link_libraries(dualcap_sundials INTERFACE "${SUNDIALS_CVODE_STATIC}" "${SUNDIALS_ARKODE_STATIC}" m)
 
-find_package(libzip QUIET CONFIG)
-if(NOT libzip_FOUND)
+# libzip through pkg-config: Debian's CMake package for it also demands the zip command-line
+# tools (zipcmp, zipmerge, ziptool), which we do not use.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBZIP QUIET IMPORTED_TARGET GLOBAL libzip)
+if(NOT LIBZIP_FOUND)
   dualcap_missing("libzip" libzip-dev)
 endif()
+add_library(libzip::zip INTERFACE IMPORTED GLOBAL)
+target_link_libraries(libzip::zip INTERFACE PkgConfig::LIBZIP)
 find_package(tinyxml2 QUIET CONFIG)
 if(NOT tinyxml2_FOUND)
   dualcap_missing("tinyxml2" libtinyxml2-dev)

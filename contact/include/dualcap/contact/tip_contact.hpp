@@ -27,15 +27,21 @@ struct ContactResult {
   double penetration = 0.0;       // delta, m (> 0 in contact)
   double penetration_rate = 0.0;  // delta_dot, m/s
   double normal_force = 0.0;      // |F_n| with sign as the law gives it (clamped: >= 0), N
-  double slip_velocity = 0.0;     // v_py: target material relative to tip material along t, m/s
+  double slip_velocity = 0.0;     // v_py: target material relative to tip material at P along
+                                  // t = perp(normal), m/s (filled also when apart)
   double contact_angle = 0.0;     // theta_p: direction of the contact point from the target centre, rad
-  Vec2 contact_point = Vec2::Zero();
-  Vec2 normal = Vec2::Zero();     // unit, from the tip centre towards the target centre
+  Vec2 contact_point = Vec2::Zero();  // P = p_h + (r_s - delta/2) n: the middle of the overlap
+                                      // (of the gap when apart), on the line of centres
+  Vec2 normal = Vec2::Zero();     // unit, from the tip centre towards the target centre;
+                                  // +x when the centres coincide
   Wrench2 on_tip;                 // moment about the tip-sphere centre
   Wrench2 on_target;              // moment about the target's centre of mass
 };
 
 // tip: tip-sphere centre pose and twist (angular velocity of link 3); target: centre of mass.
+// Kinematic fields (penetration, rates, P, normal, theta_p, slip) are filled in every case; forces
+// and moments are zero unless in_contact (delta > 0). Parameters are validated once by their owner
+// (ContactParameters::validate); this per-step function does not check them and allocates nothing.
 ContactResult evaluate_tip_contact(const ContactParameters& params, const BodyState2& tip,
                                    const BodyState2& target);
 

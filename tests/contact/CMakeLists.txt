@@ -1,0 +1,17 @@
+dualcap_add_test(contact_tests
+  SOURCES
+    test_contact_parameters.cpp
+    test_tip_contact.cpp
+    test_impact.cpp
+    test_base_proximity.cpp
+    test_no_allocation.cpp
+  LIBS dualcap::contact)
+
+# Timing of the per-step contact evaluation; run by hand, not a CTest test.
+find_package(benchmark QUIET CONFIG)
+if(benchmark_FOUND)
+  add_executable(bench_contact bench_contact.cpp)
+  target_link_libraries(bench_contact PRIVATE dualcap::contact benchmark::benchmark benchmark::benchmark_main)
+else()
+  message(STATUS "dualcap: Google Benchmark not found (Debian package libbenchmark-dev): bench_contact skipped")
+endif()

@@ -1,0 +1,56 @@
+// The per-step contact path must not allocate: count global allocations around the calls.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <memory>
+#include <new>
+
+#include "dualcap/contact/base_proximity.hpp"
+#include "dualcap/contact/tip_contact.hpp"
+
+namespace {
+// Test-binary instrumentation only: the replaced operator new below counts into it.
+std::atomic<long> allocation_count{0};
+}  // namespace
+
+void* operator new(std::size_t size) {
+  allocation_count.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace dualcap::contact {
+namespace {
+
+TEST(ContactAllocation, EvaluationsAllocateNothing) {
+  ContactParameters p;
+  p.friction_regularisation = 0.01;
+  BodyState2 tip;
+  tip.velocity = {0.1, 0.0};
+  BodyState2 target;
+  target.angular_velocity = 3.0;
+  double sink = 0.0;
+  const long before = allocation_count.load();
+  for (int i = 0; i < 100; ++i) {
+    target.position = {0.15 + 0.001 * i, 0.01};  // in and out of contact
+    sink += evaluate_tip_contact(p, tip, target).on_target.force.x();
+    sink += target_base_distance(BaseGeometry{}, Vec2::Zero(), 0.1, target.position, 0.1);
+  }
+  EXPECT_EQ(allocation_count.load() - before, 0);
+  EXPECT_TRUE(std::isfinite(sink));
+}
+
+// The counter itself works: otherwise the test above proves nothing.
+TEST(ContactAllocation, CounterSeesAnAllocation) {
+  const long before = allocation_count.load();
+  auto box = std::make_unique<double>(1.0);
+  EXPECT_GT(allocation_count.load() - before, 0);
+  EXPECT_EQ(*box, 1.0);
+}
+
+}  // namespace
+}  // namespace dualcap::contact
