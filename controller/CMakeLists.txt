@@ -1,6 +1,7 @@
 add_library(dualcap_controller STATIC
   src/path_tracking.cpp
   src/capture_sequence.cpp
+  src/controller_parameters.cpp
   src/capture_controller.cpp
 )
 add_library(dualcap::controller ALIAS dualcap_controller)

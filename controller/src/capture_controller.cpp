@@ -1,1 +1,146 @@
-// placeholder: implemented by its owner
+// Capture controller (Sec. 4): sequence -> desired hand twists (Eqs. 23-26) -> resolved motion
+// rate control through the generalized Jacobian -> joint-rate servo torques.
+//
+// Joint-rate servo, tau = G (phidot_d - phidot), sampled at h with the torque held (ZOH). Over
+// one step the joint-rate error obeys e_{n+1} ~= (I - h G H*^-1) e_n, H* = H_m - H_bm^T H_b^-1 H_bm
+// the inertia the joints see with the base floating. The loop is stable for h G / lambda < 2 and
+// free of overshoot below 1 for every eigenvalue lambda of H*; the slowest mode has the time
+// constant lambda_max / G. Measured on the paper robot (tests/controller, ServoLoop):
+//   Table 2 pose: lambda(H*) = 0.0047 ... 0.092 kg m^2;
+//   elbow sweeps 0.0015, 20000 random poses (joints +-1.5 rad) 0.0014 kg m^2: the smallest
+//   eigenvalue belongs to a stretched elbow.
+// G = 2 N m s/rad at h = 1 ms: h G / lambda_min = 0.43 at the Table 2 pose (pole 0.57, no
+// overshoot) and 1.43 at worst (pole -0.43: stable, 1.4x gain margin); a higher gain would
+// approach instability at the stretched elbow. Closed loop on the integrated robot, from rest
+// to a 0.1 m/s approach command: hand-velocity error time constant 48 ms (lambda_max / G =
+// 46 ms), error 0.8 % after 0.25 s, 0.5 % steady (the P servo's lag behind the configuration-
+// dependent command).
+//
+// Singularities: the damping ramps on the effective manipulability (see the header), which also
+// catches singularities of the full J* created by the base coupling while both arms' blocks are
+// regular (arm 1's elbow at about +0.09 rad at the Table 2 pose, where |det J*_11| = 1.1e-3).
+#include "dualcap/controller/capture_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+
+namespace dualcap::controller {
+
+namespace {
+
+using JStar = Eigen::Matrix<double, 6, plant::kArmDof>;
+using Twist6 = Eigen::Matrix<double, 6, 1>;
+
+const ControllerParameters& validated(const ControllerParameters& params) {
+  params.validate();
+  return params;
+}
+
+// Nakamura & Hanafusa (1986): the damping grows as the manipulability w falls below w0,
+//   lambda^2 = lambda0^2 (1 - w / w0)^2 for w < w0, 0 otherwise,
+// so the inverse is exact away from singularities and bounded at them.
+double damping_squared(double manipulability, double threshold, double lambda0) {
+  if (!(manipulability < threshold)) return 0.0;
+  const double ramp = 1.0 - manipulability / threshold;
+  return lambda0 * lambda0 * ramp * ramp;
+}
+
+// Joint rates for the task rates `rhs` = xdot_h^d - drift. Per-arm damping acts on that arm's
+// task rows: phidot = J*^T (J* J*^T + diag(l1^2 I3, l2^2 I3))^-1 rhs. Then J* phidot =
+// rhs - Lambda y, so an undamped arm still gets its command exactly; the matrix is positive
+// definite whenever the undamped arms' rows are independent. No allocation (fixed sizes).
+plant::JointVector resolve_joint_rates(const JStar& jstar, const Eigen::PartialPivLU<JStar>& lu,
+                                       const Twist6& rhs, const std::array<double, 2>& lambda_sq,
+                                       double fallback_lambda_sq) {
+  if (lambda_sq[0] == 0.0 && lambda_sq[1] == 0.0) {
+    const plant::JointVector exact = lu.solve(rhs);
+    if (exact.allFinite()) return exact;
+    // Only with manipulability_threshold = 0: J* exactly singular. Damp both arms.
+    const Eigen::Matrix<double, 6, 6> a =
+        jstar * jstar.transpose() + fallback_lambda_sq * Eigen::Matrix<double, 6, 6>::Identity();
+    return jstar.transpose() * a.ldlt().solve(rhs);
+  }
+  Eigen::Matrix<double, 6, 6> a = jstar * jstar.transpose();
+  for (int i = 0; i < 3; ++i) {
+    a(i, i) += lambda_sq[0];
+    a(3 + i, 3 + i) += lambda_sq[1];
+  }
+  // LDLT's solve treats vanishing pivots as zero: finite even if a is singular (lambda0 = 0).
+  return jstar.transpose() * a.ldlt().solve(rhs);
+}
+
+}  // namespace
+
+CaptureController::CaptureController(const plant::PlantParameters& plant,
+                                     const ControllerParameters& params)
+    : model_(plant), params_(validated(params)) {}
+
+const ControllerOutputs& CaptureController::step(const ControllerInputs& in) {
+  model_.evaluate(in.q, in.qdot, kin_);
+  out_.sequence = sequence_.update(in.in_contact[0], in.in_contact[1]);
+  const SequenceState& seq = out_.sequence;
+
+  // Desired hand velocities v_h^{k,d}; the hand angular rates are always commanded zero.
+  std::array<Vec2, 2>& v_d = out_.hand_velocity_command;
+  v_d = {Vec2::Zero(), Vec2::Zero()};
+  out_.confluence_point = Vec2::Zero();
+  switch (seq.phase) {
+    case Phase::approach:  // Sec. 4.2 (1), Table 2
+      v_d[0] = Vec2(params_.approach_speed, 0.0);
+      v_d[1] = Vec2(-params_.approach_speed, 0.0);
+      break;
+    case Phase::tracking: {  // Eqs. (23)-(26)
+      if (seq.tracking_arm != 0 && seq.tracking_arm != 1) break;  // a restored state without one
+      const auto arm = static_cast<std::size_t>(seq.tracking_arm);
+      const PathTrackingResult track =
+          track_target_path(params_.tracking, kin_.tips[arm].pose_twist.position,
+                            in.target.position, in.target.velocity);
+      v_d[arm] = track.hand_velocity;
+      out_.confluence_point = track.confluence_point;
+      break;
+    }
+    case Phase::contact:   // Sec. 4.2 (3): both hands hold
+    case Phase::captured:  // Sec. 4.2 (6)
+      break;
+  }
+
+  Twist6 xdot_d = Twist6::Zero();
+  xdot_d.segment<2>(0) = v_d[0];
+  xdot_d.segment<2>(3) = v_d[1];
+
+  // phidot_d = J*^-1 (xdot_h^d - drift) (NOTES.md §4): the drift carries the momentum the
+  // impacts have given the robot.
+  const plant::GeneralizedJacobian g = model_.generalized_jacobian(kin_, in.qdot);
+  const Eigen::PartialPivLU<JStar> lu(g.jstar);
+  const double full_det = std::abs(lu.determinant());
+  std::array<double, 2> block_det{};
+  for (int k = 0; k < 2; ++k) {
+    block_det[static_cast<std::size_t>(k)] =
+        std::abs(g.jstar.block<3, 3>(3 * k, 3 * k).determinant());
+  }
+  std::array<double, 2> lambda_sq{};
+  for (std::size_t k = 0; k < 2; ++k) {
+    const double other = block_det[1 - k];
+    // |det J*| = |det J*_jj| |det S_k|, S_k = J*_kk - J*_kj J*_jj^-1 J*_jk (Schur complement).
+    const double coupled = other > 0.0 ? full_det / other : block_det[k];
+    out_.manipulability[k] = block_det[k];
+    out_.effective_manipulability[k] = std::min(block_det[k], coupled);
+    lambda_sq[k] = damping_squared(out_.effective_manipulability[k],
+                                   params_.manipulability_threshold, params_.singularity_damping);
+  }
+  const double fallback = params_.singularity_damping * params_.singularity_damping;
+  out_.joint_rate_command = resolve_joint_rates(g.jstar, lu, xdot_d - g.drift, lambda_sq, fallback);
+
+  // Joint-rate servo with per-joint saturation.
+  const auto phidot = in.qdot.tail<plant::kArmDof>();
+  const double limit = params_.max_joint_torque;
+  out_.joint_torque = (params_.joint_rate_gain * (out_.joint_rate_command - phidot))
+                          .cwiseMax(-limit)
+                          .cwiseMin(limit);
+  return out_;
+}
+
+}  // namespace dualcap::controller

@@ -13,10 +13,17 @@ namespace dualcap::controller {
 struct ControllerParameters {
   PathTrackingParameters tracking;
   double approach_speed = 0.25;     // V_h, m/s (Table 2: hand 1 at +V_h x, hand 2 at -V_h x)
-  double joint_rate_gain = 2.0;     // N m s/rad: tau = gain * (phidot_d - phidot)
+  // N m s/rad: tau = gain * (phidot_d - phidot). Stable at a 1 ms step for every pose and free
+  // of overshoot near the working pose; design and measurements in capture_controller.cpp.
+  double joint_rate_gain = 2.0;
   double max_joint_torque = 50.0;   // N m, per joint saturation
-  double singularity_damping = 1e-3;      // damped least squares lambda (at manipulability 0)
-  double manipulability_threshold = 1e-4; // |det J*_kk| below which damping ramps in
+  // Damped least squares lambda at manipulability 0, m: a singular direction then gets at most
+  // 1 / (2 lambda) = 25 rad/s of joint rate per m/s of commanded hand rate.
+  double singularity_damping = 0.02;
+  // m^2: effective manipulability (ControllerOutputs) below which the damping ramps in. The
+  // Table 2 pose has 1.1e-2 (arm block 1.8e-2) and ||J*^-1|| = 22 rad/s per m/s; along an elbow
+  // sweep 2e-3 is reached at ||J*^-1|| ~ 80 rad/s per m/s.
+  double manipulability_threshold = 2e-3;
   void validate() const;  // throws std::invalid_argument naming the field
 };
 
@@ -32,6 +39,10 @@ struct ControllerOutputs {
   plant::JointVector joint_rate_command = plant::JointVector::Zero();
   std::array<Vec2, 2> hand_velocity_command{Vec2::Zero(), Vec2::Zero()};  // v_h^{k,d}
   std::array<double, 2> manipulability{0.0, 0.0};  // |det| of each arm's block of J*
+  // What the damping ramps on: min(|det J*_kk|, |det J*| / |det J*_jj|). The second term is arm
+  // k's manipulability with the other arm j meeting its own command; it catches singularities
+  // of the full J* that the base coupling creates while both blocks are regular.
+  std::array<double, 2> effective_manipulability{0.0, 0.0};
   Vec2 confluence_point = Vec2::Zero();            // Q of the tracking arm (zero otherwise)
   SequenceState sequence;
 };

@@ -7,13 +7,15 @@
 namespace dualcap::controller {
 
 struct PathTrackingParameters {
-  double tracking_angle = 65.0 * 3.14159265358979323846 / 180.0;  // theta_h, rad
+  double tracking_angle = 65.0 * 3.14159265358979323846 / 180.0;  // theta_h, rad, in [0, pi]
   double speed_ratio = 7.0;        // K_h (Eq. 19)
   double contact_angle = 0.0;      // theta_p, rad (Sec. 6: 0)
   double target_radius = 0.1;      // r_t, m
   double confluence_offset = 0.0;  // m; r_s makes the hand centre arrive touching (NOTES.md §4)
   double rest_speed = 0.0;         // m/s; hand speed towards x_p when the target is at rest
   double rest_velocity = 1e-9;     // m/s; |v_t| below this counts as at rest
+  // m/s; caps Eq. (19), which grows without bound as the target's contact point nears Q.
+  double max_hand_speed = 1.0;
   void validate() const;           // throws std::invalid_argument naming the field
 };
 
@@ -26,12 +28,14 @@ enum class TrackingCase {
 struct PathTrackingResult {
   TrackingCase kind = TrackingCase::confluence;
   Vec2 contact_point = Vec2::Zero();     // x_p on the target surface (Eq. 11)
-  Vec2 confluence_point = Vec2::Zero();  // Q (Eq. 17)
+  Vec2 aim_point = Vec2::Zero();         // x_p moved outward by confluence_offset: on the line l_t
+  Vec2 confluence_point = Vec2::Zero();  // Q (Eq. 17); at rest: the aim point; parallel: zero
   Vec2 hand_velocity = Vec2::Zero();     // v_h^d (Eq. 22)
-  double hand_speed = 0.0;               // ||v_h^d|| (Eq. 19)
+  double hand_speed = 0.0;               // ||v_h^d|| (Eq. 19), after the max_hand_speed cap
+  bool speed_capped = false;             // Eq. (19) exceeded max_hand_speed
 };
 
-// hand: tip-sphere centre p_h; target: centre of mass p_t and velocity v_t.
+// hand: tip-sphere centre p_h; target: centre of mass p_t and velocity v_t. No allocation.
 PathTrackingResult track_target_path(const PathTrackingParameters& params, const Vec2& hand,
                                      const Vec2& target_position, const Vec2& target_velocity);
 

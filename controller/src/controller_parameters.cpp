@@ -1,0 +1,25 @@
+// Validation of the controller's parameters; kept apart from the controller so that the
+// sequence and tracking tests need no robot model.
+#include <stdexcept>
+#include <string>
+
+#include "dualcap/controller/capture_controller.hpp"
+#include "parameter_check.hpp"
+
+namespace dualcap::controller {
+
+void ControllerParameters::validate() const {
+  try {
+    tracking.validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("tracking.") + e.what());
+  }
+  using namespace detail;
+  require_non_negative("", "approach_speed", approach_speed);
+  require_positive("", "joint_rate_gain", joint_rate_gain);
+  require_positive("", "max_joint_torque", max_joint_torque);
+  require_non_negative("", "singularity_damping", singularity_damping);
+  require_non_negative("", "manipulability_threshold", manipulability_threshold);
+}
+
+}  // namespace dualcap::controller
