@@ -7,7 +7,11 @@ target_link_libraries(dualcap_planar INTERFACE Eigen3::Eigen)
 add_library(dualcap_plant STATIC
   src/parameters.cpp
   src/state.cpp
+  src/chain.cpp
   src/robot_model.cpp
+  src/solver_log.cpp
+  src/cvode_solver.cpp
+  src/erk_solver.cpp
   src/integrator.cpp
 )
 add_library(dualcap::plant ALIAS dualcap_plant)

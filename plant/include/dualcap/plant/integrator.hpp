@@ -18,10 +18,15 @@ enum class IntegratorMethod {
 };
 
 struct IntegratorSettings {
+  // Chosen by measurement (docs/INTEGRATOR.md): the fastest, and the most accurate, on 1 ms
+  // communication steps where every step restarts the solver.
   IntegratorMethod method = IntegratorMethod::arkode_erk;
   double relative_tolerance = 1e-8;
   double absolute_tolerance = 1e-10;
   long max_internal_steps = 100000;  // per advance() call
+  // Method order, 0 = the backend's default. CVODE: maximum order (Adams 1-12, BDF 1-5);
+  // ERKStep: order of its default table (2, 3, 4, 5, 6 or 8).
+  int order = 0;
   void validate() const;             // throws std::invalid_argument naming the field
 };
 
@@ -50,9 +55,12 @@ class PlantIntegrator {
   PlantIntegrator(PlantIntegrator&&) noexcept;
   PlantIntegrator& operator=(PlantIntegrator&&) noexcept;
 
+  // New time and state (finite, else std::invalid_argument); the inputs are kept, the step
+  // hint is dropped so that the solver estimates its first step.
   void reset(double time, const PlantState& state);
   void set_inputs(const PlantInputs& inputs);
-  // Integrates from time() to end_time (> time()) with the current inputs; no allocation.
+  // Integrates from time() to end_time (> time()) with the current inputs; no allocation, no
+  // throw. On failure, time() and state() are where the solver last succeeded.
   AdvanceResult advance(double end_time);
 
   double time() const;

@@ -13,7 +13,9 @@ namespace dualcap::plant {
 using TipJacobian = Eigen::Matrix<double, 3, kRobotDof>;  // rows: vx, vy, omega of the tip
 
 struct TipKinematics {
-  BodyState2 pose_twist;  // tip-sphere centre; angle and angular velocity of link 3
+  // Tip-sphere centre; angle (absolute direction of link 3, 90 deg + theta_b + sum phi, not
+  // wrapped) and angular velocity of link 3.
+  BodyState2 pose_twist;
   TipJacobian jacobian = TipJacobian::Zero();  // [J_b^k  J_m^k] over the robot coordinates
   Eigen::Vector3d bias_acceleration = Eigen::Vector3d::Zero();  // Jdot * qdot
 };
@@ -25,6 +27,8 @@ struct RobotKinematics {
   std::array<TipKinematics, kArms> tips{};
   // Joint positions for drawing: shoulder, elbow, wrist, tip-sphere centre.
   std::array<std::array<Vec2, kLinksPerArm + 1>, kArms> joints{};
+  // Base rectangle, counter-clockwise from the rear left: (-w/2, -d/2), (w/2, -d/2), (w/2, d/2),
+  // (-w/2, d/2) in the base frame.
   std::array<Vec2, 4> base_corners{};
 };
 
@@ -53,6 +57,8 @@ class RobotModel {
   RobotVector forward_dynamics(const RobotKinematics& kin, const JointVector& joint_torque,
                                const std::array<Wrench2, kArms>& tip_wrench) const;
 
+  // Summed over the bodies from their own velocities (not from H): linear, and angular about
+  // the inertial origin.
   Momentum momentum(const RobotVector& q, const RobotVector& qdot) const;
   double kinetic_energy(const RobotKinematics& kin, const RobotVector& qdot) const;
   GeneralizedJacobian generalized_jacobian(const RobotKinematics& kin, const RobotVector& qdot) const;

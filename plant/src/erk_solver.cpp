@@ -1,0 +1,86 @@
+// ARKODE ERKStep backend: explicit adaptive Runge-Kutta with an embedded error estimate.
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+
+#include <arkode/arkode_erkstep.h>
+
+#include "ode_solver.hpp"
+
+namespace dualcap::plant::detail {
+namespace {
+
+void check_setup(int flag, const char* call) {
+  if (flag != ARK_SUCCESS) {
+    throw std::runtime_error(std::string("ARKODE setup failed in ") + call + " (flag " +
+                             std::to_string(flag) + ")");
+  }
+}
+
+struct ErkFree {
+  void operator()(void* memory) const { ERKStepFree(&memory); }
+};
+
+class ErkSolver final : public OdeSolver {
+ public:
+  ErkSolver(SUNContext context, N_Vector y, RhsFunction rhs, void* user_data,
+            const IntegratorSettings& settings, SolverLog& log)
+      : rhs_(rhs) {
+    memory_.reset(ERKStepCreate(rhs, 0.0, y, context));
+    if (!memory_) throw std::runtime_error("ERKStepCreate failed");
+    void* mem = memory_.get();
+    check_setup(ERKStepSetErrHandlerFn(mem, &SolverLog::record, &log), "ERKStepSetErrHandlerFn");
+    check_setup(ERKStepSetUserData(mem, user_data), "ERKStepSetUserData");
+    check_setup(ERKStepSStolerances(mem, settings.relative_tolerance, settings.absolute_tolerance),
+                "ERKStepSStolerances");
+    check_setup(ERKStepSetMaxNumSteps(mem, settings.max_internal_steps), "ERKStepSetMaxNumSteps");
+    if (settings.order > 0) check_setup(ERKStepSetOrder(mem, settings.order), "ERKStepSetOrder");
+    // No dense output is ever asked for: the steps end on tstop. A linear interpolant needs no
+    // right-hand side at the end of each step, where a cubic one costs an extra evaluation.
+    check_setup(ERKStepSetInterpolantDegree(mem, 1), "ERKStepSetInterpolantDegree");
+  }
+
+  int restart(double t0, N_Vector y0, double initial_step, double stop_time) override {
+    void* mem = memory_.get();
+    int flag = ERKStepReInit(mem, rhs_, t0, y0);
+    if (flag == ARK_SUCCESS) flag = ERKStepSetInitStep(mem, initial_step);
+    if (flag == ARK_SUCCESS) flag = ERKStepSetStopTime(mem, stop_time);
+    return flag;
+  }
+
+  int evolve(double t_out, N_Vector y, double& reached_time) override {
+    return ERKStepEvolve(memory_.get(), t_out, y, &reached_time, ARK_NORMAL);
+  }
+
+  double proposed_step() const override {
+    double h = 0.0;
+    ERKStepGetCurrentStep(memory_.get(), &h);
+    return h;
+  }
+
+  long rhs_evaluations() const override {
+    long evaluations = 0;
+    ERKStepGetNumRhsEvals(memory_.get(), &evaluations);
+    return evaluations;
+  }
+
+  std::string flag_name(int flag) const override {
+    const std::unique_ptr<char, decltype(&std::free)> name(ERKStepGetReturnFlagName(flag),
+                                                           &std::free);
+    return name ? std::string(name.get()) : "ARKODE flag " + std::to_string(flag);
+  }
+
+ private:
+  RhsFunction rhs_;
+  std::unique_ptr<void, ErkFree> memory_;
+};
+
+}  // namespace
+
+std::unique_ptr<OdeSolver> make_erk_solver(SUNContext context, N_Vector y, RhsFunction rhs,
+                                           void* user_data, const IntegratorSettings& settings,
+                                           SolverLog& log) {
+  return std::make_unique<ErkSolver>(context, y, rhs, user_data, settings, log);
+}
+
+}  // namespace dualcap::plant::detail

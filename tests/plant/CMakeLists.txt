@@ -1,0 +1,22 @@
+# Kinematics and dynamics of the robot model against independent computations.
+dualcap_add_test(plant_model_tests
+  SOURCES test_parameters.cpp test_kinematics.cpp test_dynamics.cpp
+          test_generalized_jacobian.cpp test_initial_state.cpp reference_kinematics.cpp
+  LIBS dualcap::plant)
+
+# Time integration: invariants, snapshot/restore, threads, failures, agreement of the methods.
+dualcap_add_test(plant_integrator_tests
+  SOURCES test_conservation.cpp test_integrator.cpp
+  LIBS dualcap::plant)
+
+# The per-step path allocates nothing. Its own executable: it replaces the C allocator.
+dualcap_add_test(plant_allocation_tests
+  SOURCES test_no_allocation.cpp
+  LIBS dualcap::plant)
+
+# Timing and accuracy of the integrator backends (not a CTest test): docs/INTEGRATOR.md.
+find_package(benchmark QUIET CONFIG)
+if(benchmark_FOUND)
+  add_executable(bench_plant bench_plant.cpp)
+  target_link_libraries(bench_plant PRIVATE dualcap::plant benchmark::benchmark)
+endif()
