@@ -1,1 +1,48 @@
-# master: see issue 4
+# The master (issue 4): a real FMI 2.0 co-simulation importer and the CLI `dualcap`.
+#   fmi/        archive unpacking, private temporary directory, dlopen, fmi2 calls (Instance)
+#   model/      modelDescription.xml -> typed model
+#   input/      --set start values, --input tables
+#   observer/   observers: CSV writer, in-memory recorder
+#   algorithm/  communication grid and the run loop over a Simulation
+#   simulation/ a single FMU as a Simulation (systems of several FMUs go beside it)
+#   cli/        the `dualcap` executable, a thin layer over dualcap_master
+add_library(dualcap_master STATIC
+  fmi/archive.cpp
+  fmi/errors.cpp
+  fmi/fmi2_functions.cpp
+  fmi/fmu.cpp
+  fmi/instance.cpp
+  fmi/log.cpp
+  fmi/resource_uri.cpp
+  fmi/shared_library.cpp
+  fmi/temp_dir.cpp
+  model/model_description.cpp
+  model/parse_model_description.cpp
+  model/value_text.cpp
+  input/input_table.cpp
+  input/start_values.cpp
+  observer/csv_writer.cpp
+  observer/recorder.cpp
+  algorithm/communication_grid.cpp
+  algorithm/run.cpp
+  simulation/single_fmu.cpp
+)
+add_library(dualcap::master ALIAS dualcap_master)
+target_include_directories(dualcap_master PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(dualcap_master PRIVATE libzip::zip tinyxml2::tinyxml2 ${CMAKE_DL_LIBS})
+
+# A subcommand is a file cli/<name>_command.cpp plus one row in cli/command_table.cpp.
+file(GLOB dualcap_cli_commands CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_command.cpp)
+add_executable(dualcap
+  cli/main.cpp
+  cli/command_table.cpp
+  cli/arguments.cpp
+  ${dualcap_cli_commands}
+)
+target_include_directories(dualcap PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+target_link_libraries(dualcap PRIVATE dualcap::master dualcap::scenario)
+target_compile_definitions(dualcap PRIVATE DUALCAP_VERSION="${PROJECT_VERSION}")
+set_target_properties(dualcap PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+add_subdirectory(direct)    # the physics libraries coupled in-process (baseline, quick runs)
+add_subdirectory(scenario)  # the paper's cases, outcome rules, run summaries

@@ -1,0 +1,25 @@
+#include "command_table.hpp"
+
+#include <array>
+
+namespace dualcap::cli {
+
+// Each handler lives in <name>_command.cpp. Adding a subcommand: its file, its declaration
+// here, its row below.
+int info_main(std::span<const std::string_view> words);
+int simulate_main(std::span<const std::string_view> words);
+int demo_main(std::span<const std::string_view> words);
+
+namespace {
+
+constexpr std::array kSubcommands{
+    Subcommand{"info", "show an FMU's variables, capabilities and default experiment", info_main},
+    Subcommand{"simulate", "run an FMU (alone, driven by an input table) and write its results as CSV", simulate_main},
+    Subcommand{"demo", "run the paper's Cases 1-3 in-process (libraries coupled directly) and print the outcomes", demo_main},
+};
+
+}  // namespace
+
+std::span<const Subcommand> subcommands() { return kSubcommands; }
+
+}  // namespace dualcap::cli

@@ -1,0 +1,67 @@
+// dualcap: the master's command line. Finds the subcommand in the table and turns every error
+// into one message on stderr: exit 2 for usage errors and bad values, 1 for failed runs.
+#include <cstdio>
+#include <exception>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "arguments.hpp"
+#include "command_table.hpp"
+
+namespace {
+
+std::string general_usage() {
+  std::string text = "usage: dualcap COMMAND [options]\n\ncommands:\n";
+  for (const auto& command : dualcap::cli::subcommands()) {
+    std::string name(command.name);
+    text += "  " + name + std::string(name.size() < 10 ? 10 - name.size() : 1, ' ') + std::string(command.summary) + "\n";
+  }
+  text += "\nrun 'dualcap COMMAND --help' for the options of a command\n";
+  return text;
+}
+
+void print_error(std::string_view command, const char* message) {
+  std::string prefix = "dualcap";
+  if (!command.empty()) prefix.append(" ").append(command);
+  std::fprintf(stderr, "%s: error: %s\n", prefix.c_str(), message);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string_view> words(argv + 1, argv + argc);
+  if (words.empty()) {
+    std::fputs(general_usage().c_str(), stderr);
+    return 2;
+  }
+  if (words.front() == "--help" || words.front() == "-h" || words.front() == "help") {
+    std::fputs(general_usage().c_str(), stdout);
+    return 0;
+  }
+  if (words.front() == "--version") {
+    std::puts("dualcap " DUALCAP_VERSION);
+    return 0;
+  }
+  for (const auto& command : dualcap::cli::subcommands()) {
+    if (command.name != words.front()) continue;
+    try {
+      return command.run(std::span(words).subspan(1));
+    } catch (const dualcap::cli::UsageError& e) {
+      print_error(command.name, e.what());
+      std::fprintf(stderr, "run 'dualcap %.*s --help' for usage\n", static_cast<int>(command.name.size()),
+                   command.name.data());
+      return 2;
+    } catch (const std::invalid_argument& e) {
+      print_error(command.name, e.what());
+      return 2;
+    } catch (const std::exception& e) {
+      print_error(command.name, e.what());
+      return 1;
+    }
+  }
+  const std::string message = "unknown command \"" + std::string(words.front()) + "\" (run 'dualcap --help')";
+  print_error({}, message.c_str());
+  return 2;
+}

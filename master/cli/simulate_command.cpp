@@ -1,0 +1,91 @@
+// dualcap simulate FILE.fmu [options]: one FMU alone, driven by --set start values and an
+// --input table, its results written as CSV in the FMI cross-check form.
+#include <array>
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "arguments.hpp"
+#include "dualcap/master/algorithm/simulation.hpp"
+#include "dualcap/master/fmi/fmu.hpp"
+#include "dualcap/master/input/input_table.hpp"
+#include "dualcap/master/input/start_values.hpp"
+#include "dualcap/master/observer/csv_writer.hpp"
+#include "dualcap/master/simulation/single_fmu.hpp"
+
+namespace dualcap::cli {
+namespace {
+
+using namespace dualcap::master;
+
+constexpr std::array kFlags{
+    Flag{"--start", "T", Arity::One, "start time (default: DefaultExperiment startTime, else 0)"},
+    Flag{"--stop", "T", Arity::One, "stop time (default: DefaultExperiment stopTime, else start + 1)"},
+    Flag{"--step", "H", Arity::One, "communication step (default: DefaultExperiment stepSize, else (stop - start) / 500)"},
+    Flag{"--output-interval", "H", Arity::One, "time between result rows, a multiple of the step (default: every step)"},
+    Flag{"--set", "NAME=VALUE", Arity::Repeated, "start value of a parameter or input, applied before initialization"},
+    Flag{"--input", "FILE.csv", Arity::One, "input table: first column time, one column per input (Reals linear, others held)"},
+    Flag{"--output", "FILE.csv", Arity::One, "results file (default: standard output)"},
+    Flag{"--variables", "NAME", Arity::List, "variables to record (default: all outputs)"},
+    Flag{"--log-level", "LEVEL", Arity::One, "error, warning (default), info or debug (debug also turns on the FMU's debug logging)"},
+};
+
+constexpr CommandSyntax kSyntax{
+    "simulate", "FILE.fmu", 1, 1,
+    "Runs an FMI 2.0 co-simulation FMU from start to stop with communication points start + n * step\n"
+    "(the last step lands on the stop time) and writes \"time\" and the recorded variables as CSV.",
+    kFlags};
+
+bool has_extension(const std::string& file, std::string_view extension) {
+  return file.size() > extension.size() && std::string_view(file).substr(file.size() - extension.size()) == extension;
+}
+
+}  // namespace
+
+int simulate_main(std::span<const std::string_view> words) {
+  const Arguments args = parse_arguments(kSyntax, words);
+  if (args.help()) {
+    std::fputs(help_text(kSyntax).c_str(), stdout);
+    return 0;
+  }
+  const std::string file = args.operands().front();
+  if (has_extension(file, ".ssd") || has_extension(file, ".ssp")) {
+    throw UsageError(file + ": system descriptions (.ssd/.ssp) are not supported by this version yet");
+  }
+  LoadOptions options;
+  if (const auto level = args.value("--log-level")) {
+    const auto parsed = parse_log_level(*level);
+    if (!parsed) throw UsageError("--log-level: \"" + *level + "\" is not error, warning, info or debug");
+    options.logger = Logger(*parsed);
+  }
+  // Numbers are checked before the FMU is unpacked: a typo costs nothing.
+  const auto start = args.number("--start");
+  const auto stop = args.number("--stop");
+  const auto step = args.number("--step");
+  const auto output_interval = args.number("--output-interval");
+
+  const auto fmu = Fmu::load(file, std::move(options));
+  const auto& model = fmu->model();
+
+  SingleFmuSetup setup;
+  for (const auto& assignment : args.values("--set")) setup.start_values.push_back(parse_start_value(model, assignment));
+  if (const auto input = args.value("--input")) setup.inputs = InputTable::read(*input, model);
+  const auto recorded = args.values("--variables");
+  setup.recorded.assign(recorded.begin(), recorded.end());
+  const RunSettings settings = default_run_settings(model, start, stop, step, output_interval);
+
+  SingleFmuSimulation simulation(fmu, std::move(setup));
+  std::unique_ptr<CsvWriter> writer;
+  if (const auto output = args.value("--output")) {
+    writer = std::make_unique<CsvWriter>(std::filesystem::path(*output));
+  } else {
+    writer = std::make_unique<CsvWriter>(stdout);
+  }
+  Observer* observers[] = {writer.get()};
+  run(simulation, settings, observers);
+  return 0;
+}
+
+}  // namespace dualcap::cli

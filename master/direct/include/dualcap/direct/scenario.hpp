@@ -1,0 +1,32 @@
+// One run of the capture problem: every parameter the three units take, kept consistent.
+#pragma once
+
+#include "dualcap/contact/base_proximity.hpp"
+#include "dualcap/contact/tip_contact.hpp"
+#include "dualcap/controller/capture_controller.hpp"
+#include "dualcap/plant/integrator.hpp"
+
+namespace dualcap::direct {
+
+struct Scenario {
+  plant::PlantParameters plant = plant::PlantParameters::paper();
+  plant::IntegratorSettings integrator{};
+  contact::ContactParameters contact{};
+  controller::ControllerParameters control{};
+  double target_spin = 3.0;       // omega_t at t = 0, rad/s (Table 2)
+  Vec2 target_offset = Vec2::Zero();    // m, added to Table 2's target position (midway between the tips)
+  Vec2 target_velocity = Vec2::Zero();  // m/s at t = 0 (Table 2: at rest)
+  double communication_step = 1e-3;  // s
+
+  // The paper's parameter triple (Sec. 6): theta_h in degrees, K_h, V_h in m/s.
+  static Scenario paper(double tracking_angle_deg, double speed_ratio, double approach_speed);
+
+  // Geometry that more than one unit needs (tip and target radii, base size) is owned by the
+  // plant parameters; this copies it into the contact and controller parameters.
+  void propagate_geometry();
+  contact::BaseGeometry base_geometry() const { return {plant.base.width, plant.base.depth}; }
+  void validate() const;  // every part's validate(), plus the step; throws std::invalid_argument
+  plant::PlantState initial_state() const;
+};
+
+}  // namespace dualcap::direct

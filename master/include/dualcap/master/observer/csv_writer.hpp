@@ -1,0 +1,49 @@
+// Results as CSV in the form of the FMI cross-check: a header with "time" and the channel names
+// quoted exactly as in the model description, then one row per output point; numbers as C's
+// %.17g (locale-independent, round-trip exact), booleans 0/1, strings quoted ("" for ").
+#pragma once
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "dualcap/master/observer/observer.hpp"
+
+namespace dualcap::master {
+
+class CsvWriter final : public Observer {
+ public:
+  // Writes to a file it creates (throws std::runtime_error when it cannot).
+  explicit CsvWriter(const std::filesystem::path& file);
+  // Writes to a stream it does not own (e.g. stdout).
+  explicit CsvWriter(std::FILE* stream, std::string label = "standard output");
+
+  void on_start(std::span<const Channel> channels) override;
+  void on_step(double time, const Sample& sample) override;
+  // Flushes; throws std::runtime_error when anything could not be written.
+  void on_end(double time, RunEnd how) override;
+
+ private:
+  struct FileCloser {
+    void operator()(std::FILE* file) const noexcept { std::fclose(file); }
+  };
+  void put(std::string_view text);
+  void put_number(double value);
+  void put_quoted(std::string_view text);
+
+  std::unique_ptr<std::FILE, FileCloser> owned_;
+  std::FILE* out_ = nullptr;
+  std::string label_;
+  std::size_t channel_count_ = 0;
+};
+
+// %.17g of `value` into `buffer` (at least 32 chars), without locale; returns the length.
+std::size_t format_number(double value, std::span<char, 32> buffer) noexcept;
+// The same as a string, for tests and messages.
+[[nodiscard]] std::string format_number(double value);
+
+}  // namespace dualcap::master

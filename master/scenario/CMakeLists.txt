@@ -1,0 +1,10 @@
+# The paper's scenarios: outcome rules, run summaries, runs on the in-process path.
+add_library(dualcap_scenario STATIC
+  src/outcome.cpp
+  src/run_summary.cpp
+  src/direct_run.cpp
+  src/paper_cases.cpp
+)
+add_library(dualcap::scenario ALIAS dualcap_scenario)
+target_include_directories(dualcap_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(dualcap_scenario PUBLIC dualcap::direct)

@@ -1,0 +1,50 @@
+// What a run is reported as (summary.json, one row of sweep.csv), computed from per-step signals
+// by the same code whichever path (FMUs through the master, or the in-process libraries) ran it.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "dualcap/scenario/outcome.hpp"
+
+namespace dualcap::scenario {
+
+struct RunSignals {
+  OutcomeSignals outcome;
+  std::array<double, 2> normal_force{0.0, 0.0};  // N
+  std::array<int, 2> impacts{0, 0};              // as counted by the capture sequence
+  double target_spin = 0.0;                      // rad/s
+  double base_spin = 0.0;                        // rad/s
+};
+
+struct RunSummary {
+  OutcomeVerdict verdict;
+  double end_time = 0.0;  // last communication point simulated
+  std::int64_t steps = 0;
+  std::array<int, 2> impacts{0, 0};
+  double initial_target_spin = 0.0;
+  double final_target_spin = 0.0;
+  double final_base_spin = 0.0;
+  double max_normal_force = 0.0;
+};
+
+class RunSummarizer {
+ public:
+  explicit RunSummarizer(const OutcomeRules& rules) : monitor_(rules) {}
+  // Returns true once the outcome is decided.
+  bool update(const RunSignals& s);
+  // Closes the run at its last point (undecided -> escape by time-out) and returns the summary.
+  const RunSummary& finish();
+  const RunSummary& summary() const { return summary_; }
+
+ private:
+  OutcomeMonitor monitor_;
+  RunSummary summary_;
+  bool started_ = false;
+};
+
+// summary.json's content (one object, keys in a fixed order).
+std::string to_json(const RunSummary& summary);
+
+}  // namespace dualcap::scenario

@@ -1,0 +1,69 @@
+#include "dualcap/scenario/run_summary.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace dualcap::scenario {
+
+bool RunSummarizer::update(const RunSignals& s) {
+  if (!started_) {
+    summary_.initial_target_spin = s.target_spin;
+    started_ = true;
+  }
+  ++summary_.steps;
+  summary_.end_time = s.outcome.time;
+  summary_.impacts = s.impacts;
+  summary_.final_target_spin = s.target_spin;
+  summary_.final_base_spin = s.base_spin;
+  summary_.max_normal_force =
+      std::max({summary_.max_normal_force, s.normal_force[0], s.normal_force[1]});
+  summary_.verdict = monitor_.update(s.outcome);
+  return monitor_.decided();
+}
+
+const RunSummary& RunSummarizer::finish() {
+  summary_.verdict = monitor_.finish(summary_.end_time);
+  return summary_;
+}
+
+namespace {
+std::string json_string(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(c));
+      out += buf;
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+std::string number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
+}  // namespace
+
+std::string to_json(const RunSummary& s) {
+  const bool captured = s.verdict.outcome == Outcome::capture;
+  std::string j = "{\n";
+  j += "  \"outcome\": " + json_string(to_string(s.verdict.outcome)) + ",\n";
+  j += "  \"reason\": " + json_string(s.verdict.reason) + ",\n";
+  j += "  \"decided_time\": " + number(s.verdict.time) + ",\n";
+  j += "  \"capture_time\": " + (captured ? number(s.verdict.time) : std::string("null")) + ",\n";
+  j += "  \"end_time\": " + number(s.end_time) + ",\n";
+  j += "  \"impacts\": [" + std::to_string(s.impacts[0]) + ", " + std::to_string(s.impacts[1]) + "],\n";
+  j += "  \"initial_target_angular_velocity\": " + number(s.initial_target_spin) + ",\n";
+  j += "  \"final_target_angular_velocity\": " + number(s.final_target_spin) + ",\n";
+  j += "  \"final_base_angular_velocity\": " + number(s.final_base_spin) + ",\n";
+  j += "  \"max_normal_force\": " + number(s.max_normal_force) + "\n";
+  return j + "}\n";
+}
+
+}  // namespace dualcap::scenario

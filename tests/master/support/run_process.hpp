@@ -1,0 +1,26 @@
+// Runs the dualcap executable as a user would, with its own TMPDIR, and captures its output.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace dualcap::master::testing {
+
+struct ProcessResult {
+  int exit_code = -1;   // the exit status, or 128 + signal number
+  std::string out;      // standard output
+  std::string err;      // standard error
+};
+
+// `tmpdir` becomes TMPDIR of the child (empty: inherited); stdout/stderr go through files in
+// `capture_dir`.
+ProcessResult run_dualcap(const std::vector<std::string>& arguments, const std::filesystem::path& tmpdir,
+                          const std::filesystem::path& capture_dir);
+
+// The same in two halves, to signal the child while it runs.
+int start_dualcap(const std::vector<std::string>& arguments, const std::filesystem::path& tmpdir,
+                  const std::filesystem::path& capture_dir);
+ProcessResult finish_dualcap(int pid, const std::filesystem::path& capture_dir);
+
+}  // namespace dualcap::master::testing

@@ -1,0 +1,74 @@
+// The results CSV, byte for byte: quoted header, %.17g numbers, 0/1 booleans, quoted strings.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <clocale>
+#include <cstdio>
+#include <string>
+
+#include "dualcap/master/observer/csv_writer.hpp"
+#include "support/scratch_dir.hpp"
+
+namespace dualcap::master {
+namespace {
+
+using model::VariableType;
+
+std::string printf_17g(double value) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.17g", value);
+  return buffer;
+}
+
+TEST(CsvWriter, FormatsNumbersLikePrintf17g) {
+  for (const double value : {0.0, 0.1, 1.0 / 3.0, -2.5, 1e-300, 6.02214076e23, 1e21, 123456789012345678.0, 5e-324, -1e-7}) {
+    EXPECT_EQ(format_number(value), printf_17g(value)) << value;
+  }
+  EXPECT_EQ(format_number(3.0), "3");
+  EXPECT_EQ(format_number(0.1), "0.10000000000000001");
+}
+
+TEST(CsvWriter, WritesTheCrossCheckForm) {
+  testing::ScratchDir scratch("csv");
+  const auto file = scratch.path() / "out.csv";
+  const std::vector<Channel> channels{{"x", VariableType::Real, "m", 0},
+                                      {"der(x)", VariableType::Real, "m/s", 1},
+                                      {"n", VariableType::Integer, "", 2},
+                                      {"on", VariableType::Boolean, "", 3},
+                                      {"say \"hi\"", VariableType::String, "", 0}};
+  {
+    CsvWriter writer(file);
+    writer.on_start(channels);
+    const std::array<double, 4> first{0.1, -2.0, 7.0, 1.0};
+    const std::array<std::string_view, 1> first_text{"plain"};
+    writer.on_step(0.0, Sample{channels, first, first_text});
+    const std::array<double, 4> second{1.0 / 3.0, 1e-300, -3.0, 0.0};
+    const std::array<std::string_view, 1> second_text{"a \"quoted\", comma"};
+    writer.on_step(0.30000000000000004, Sample{channels, second, second_text});
+    writer.on_end(0.3, RunEnd::Completed);
+  }
+  EXPECT_EQ(testing::read_text(file),
+            "\"time\",\"x\",\"der(x)\",\"n\",\"on\",\"say \"\"hi\"\"\"\n"
+            "0,0.10000000000000001,-2,7,1,\"plain\"\n"
+            "0.30000000000000004,0.33333333333333331,1e-300,-3,0,\"a \"\"quoted\"\", comma\"\n");
+}
+
+TEST(CsvWriter, IgnoresTheLocale) {
+  // A process (or an FMU) that switches to a decimal-comma locale must not change the CSV.
+  const char* previous = std::setlocale(LC_NUMERIC, nullptr);
+  const std::string saved = previous ? previous : "C";
+  if (std::setlocale(LC_NUMERIC, "de_DE.UTF-8") == nullptr && std::setlocale(LC_NUMERIC, "fr_FR.UTF-8") == nullptr) {
+    GTEST_SKIP() << "no decimal-comma locale installed";
+  }
+  const std::string text = format_number(0.5);
+  std::setlocale(LC_NUMERIC, saved.c_str());
+  EXPECT_EQ(text, "0.5");
+}
+
+TEST(CsvWriter, ReportsAFileItCannotCreate) {
+  testing::ScratchDir scratch("csv");
+  EXPECT_THROW(CsvWriter(scratch.path() / "missing-dir" / "out.csv"), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace dualcap::master
