@@ -9,6 +9,7 @@ namespace dualcap::cli {
 int info_main(std::span<const std::string_view> words);
 int simulate_main(std::span<const std::string_view> words);
 int demo_main(std::span<const std::string_view> words);
+int accuracy_main(std::span<const std::string_view> words);
 
 namespace {
 
@@ -16,6 +17,7 @@ constexpr std::array kSubcommands{
     Subcommand{"info", "show an FMU's variables, capabilities and default experiment", info_main},
     Subcommand{"simulate", "run an FMU (alone, driven by an input table) and write its results as CSV", simulate_main},
     Subcommand{"demo", "run the paper's Cases 1-3 in-process (libraries coupled directly) and print the outcomes", demo_main},
+    Subcommand{"accuracy", "measure the co-simulation's coupling error against the monolithic reference", accuracy_main},
 };
 
 }  // namespace

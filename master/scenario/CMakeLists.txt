@@ -4,6 +4,7 @@ add_library(dualcap_scenario STATIC
   src/run_summary.cpp
   src/direct_run.cpp
   src/paper_cases.cpp
+  src/coupling_accuracy.cpp
 )
 add_library(dualcap::scenario ALIAS dualcap_scenario)
 target_include_directories(dualcap_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

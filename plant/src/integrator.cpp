@@ -32,17 +32,24 @@ bool valid_order(IntegratorMethod method, int order) {
 struct RhsContext {
   const RobotModel* model = nullptr;
   const PlantInputs* inputs = nullptr;
+  StateDependentInputs* law = nullptr;  // optional: inputs as a function of the state
+  PlantInputs law_inputs;               // scratch: what the law gives
   PlantState state;  // scratch: y unpacked
   RobotKinematics kinematics;
   PlantVector qddot = PlantVector::Zero();
 };
 
-int plant_rhs(double /*t*/, N_Vector y, N_Vector ydot, void* user_data) {
+int plant_rhs(double t, N_Vector y, N_Vector ydot, void* user_data) {
   auto& ctx = *static_cast<RhsContext*>(user_data);
   const Eigen::Map<const Eigen::Matrix<double, kStateSize, 1>> in(N_VGetArrayPointer(y));
   ctx.state.q = in.head<kPlantDof>();
   ctx.state.qdot = in.tail<kPlantDof>();
-  plant_derivative(*ctx.model, *ctx.inputs, ctx.state, ctx.kinematics, ctx.qddot);
+  const PlantInputs* inputs = ctx.inputs;
+  if (ctx.law != nullptr) {
+    ctx.law->evaluate(t, ctx.state, *ctx.inputs, ctx.law_inputs);
+    inputs = &ctx.law_inputs;
+  }
+  plant_derivative(*ctx.model, *inputs, ctx.state, ctx.kinematics, ctx.qddot);
   Eigen::Map<Eigen::Matrix<double, kStateSize, 1>> out(N_VGetArrayPointer(ydot));
   out.head<kPlantDof>() = ctx.state.qdot;
   out.tail<kPlantDof>() = ctx.qddot;
@@ -152,6 +159,7 @@ void PlantIntegrator::reset(double time, const PlantState& state) {
 }
 
 void PlantIntegrator::set_inputs(const PlantInputs& inputs) { impl_->inputs = inputs; }
+void PlantIntegrator::set_state_dependent_inputs(StateDependentInputs* law) { impl_->rhs.law = law; }
 
 AdvanceResult PlantIntegrator::advance(double end_time) {
   Impl& m = *impl_;

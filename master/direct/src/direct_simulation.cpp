@@ -1,5 +1,7 @@
 #include "dualcap/direct/direct_simulation.hpp"
 
+#include <cmath>
+
 namespace dualcap::direct {
 
 namespace {
@@ -9,13 +11,38 @@ const Scenario& validated(const Scenario& s) {
 }
 }  // namespace
 
-DirectSimulation::DirectSimulation(const Scenario& scenario)
+DirectSimulation::DirectSimulation(const Scenario& scenario, ContactCoupling coupling)
     : scenario_(validated(scenario)),
       base_(scenario.base_geometry()),
       plant_(scenario.plant, scenario.integrator),
       controller_(scenario.plant, scenario.control) {
+  tick_ = scenario_.contact_step > 0.0 ? scenario_.contact_step : scenario_.communication_step;
+  ticks_per_step_ = std::llround(scenario_.communication_step / tick_);
   plant_.reset(start_time_, scenario_.initial_state());
+  if (coupling == ContactCoupling::continuous) plant_.set_state_dependent_inputs(&contact_law_);
   sample();
+}
+
+void DirectSimulation::evaluate_contacts(const plant::PlantState& x, const plant::RobotKinematics& kin,
+                                         plant::PlantInputs& inputs,
+                                         std::array<contact::ContactResult, 2>& results) const {
+  const BodyState2 target = x.target();
+  inputs.target_wrench = {};
+  for (int k = 0; k < plant::kArms; ++k) {
+    results[k] = contact::evaluate_tip_contact(scenario_.contact, kin.tips[k].pose_twist, target);
+    inputs.tip_wrench[k] = results[k].on_tip;
+    inputs.target_wrench.force += results[k].on_target.force;
+    inputs.target_wrench.moment += results[k].on_target.moment;
+  }
+}
+
+void DirectSimulation::ContactLaw::evaluate(double /*time*/, const plant::PlantState& state,
+                                            const plant::PlantInputs& held,
+                                            plant::PlantInputs& out) {
+  sim_.plant_.model().evaluate(state.robot_q(), state.robot_qdot(), kin_);
+  std::array<contact::ContactResult, 2> unused;
+  out.joint_torque = held.joint_torque;
+  sim_.evaluate_contacts(state, kin_, out, unused);
 }
 
 void DirectSimulation::sample() {
@@ -24,18 +51,11 @@ void DirectSimulation::sample() {
   signals_.state = x;
   plant_.model().evaluate(x.robot_q(), x.robot_qdot(), kin_);
   const BodyState2 target = x.target();
-
-  Wrench2 on_target;
+  evaluate_contacts(x, kin_, inputs_, signals_.contacts);
   for (int k = 0; k < plant::kArms; ++k) {
     signals_.tips[k] = kin_.tips[k].pose_twist;
-    const contact::ContactResult& c = signals_.contacts[k] =
-        contact::evaluate_tip_contact(scenario_.contact, signals_.tips[k], target);
-    inputs_.tip_wrench[k] = c.on_tip;
-    on_target.force += c.on_target.force;
-    on_target.moment += c.on_target.moment;
-    control_in_.in_contact[k] = c.in_contact;
+    control_in_.in_contact[k] = signals_.contacts[k].in_contact;
   }
-  inputs_.target_wrench = on_target;
   signals_.base_distance = contact::target_base_distance(
       base_, x.q.segment<2>(plant::index::base_x), x.q[plant::index::base_theta], target.position,
       scenario_.plant.target.radius);
@@ -49,10 +69,13 @@ void DirectSimulation::sample() {
 
 plant::AdvanceResult DirectSimulation::step() {
   plant_.set_inputs(inputs_);
-  // Communication points as t0 + n h: no drift from summing h.
-  const double end = start_time_ + static_cast<double>(steps_ + 1) * scenario_.communication_step;
+  const bool in_contact = signals_.contacts[0].in_contact || signals_.contacts[1].in_contact;
+  const std::int64_t ticks = in_contact ? 1 : ticks_per_step_;
+  // Communication points as t0 + k tick: no drift from summing steps.
+  const double end = start_time_ + static_cast<double>(ticks_ + ticks) * tick_;
   plant::AdvanceResult result = plant_.advance(end);
   if (result.ok) {
+    ticks_ += ticks;
     ++steps_;
     sample();
   }

@@ -31,6 +31,14 @@ void Scenario::validate() const {
     throw std::invalid_argument("communication_step must be finite and > 0 (got " +
                                 std::to_string(communication_step) + ")");
   }
+  if (contact_step != 0.0) {
+    const double ratio = communication_step / contact_step;
+    if (!(std::isfinite(contact_step) && contact_step > 0.0 && contact_step <= communication_step &&
+          std::abs(ratio - std::round(ratio)) < 1e-9 * ratio)) {
+      throw std::invalid_argument("contact_step must be 0 or divide communication_step (got " +
+                                  std::to_string(contact_step) + ")");
+    }
+  }
   if (!std::isfinite(target_spin) || !target_offset.allFinite() || !target_velocity.allFinite()) {
     throw std::invalid_argument("target_spin, target_offset and target_velocity must be finite");
   }

@@ -26,14 +26,15 @@ RunSignals run_signals(const direct::StepSignals& s) {
 
 RunSummary run_direct(const direct::Scenario& scenario, const RunOptions& options,
                       const StepObserver& observer) {
-  direct::DirectSimulation sim(scenario);
+  direct::DirectSimulation sim(scenario, options.coupling);
   RunSummarizer summarizer(options.rules);
-  const auto last_step = static_cast<std::int64_t>(
-      std::llround(options.rules.end_time / scenario.communication_step));
+  // Half a tick of slack: the last point is the one that lands on the end time.
+  const double tick = scenario.contact_step > 0.0 ? scenario.contact_step : scenario.communication_step;
+  const double last_time = options.rules.end_time - 0.5 * tick;
   for (;;) {
     if (observer) observer(sim.signals());
     const bool decided = summarizer.update(run_signals(sim.signals()));
-    if ((decided && options.stop_when_decided) || sim.steps_taken() >= last_step) break;
+    if ((decided && options.stop_when_decided) || sim.time() >= last_time) break;
     const plant::AdvanceResult r = sim.step();
     if (!r.ok) {
       throw std::runtime_error("plant integration failed at t = " + std::to_string(sim.time()) +

@@ -46,6 +46,17 @@ struct AdvanceResult {
   long rhs_evaluations = 0;   // during this call
 };
 
+// Inputs that depend on the state, evaluated inside every right-hand side call instead of being
+// held over the interval: the monolithic reference puts the contact forces inside the ODE with it.
+class StateDependentInputs {
+ public:
+  virtual ~StateDependentInputs() = default;
+  // held: what set_inputs() gave; out: what this right-hand side call uses. Must not allocate
+  // or throw (it runs inside the solver).
+  virtual void evaluate(double time, const PlantState& state, const PlantInputs& held,
+                        PlantInputs& out) = 0;
+};
+
 class PlantIntegrator {
  public:
   PlantIntegrator(const PlantParameters& params, const IntegratorSettings& settings);
@@ -59,6 +70,8 @@ class PlantIntegrator {
   // hint is dropped so that the solver estimates its first step.
   void reset(double time, const PlantState& state);
   void set_inputs(const PlantInputs& inputs);
+  // nullptr (the default): inputs held constant over each advance(). The law must outlive its use.
+  void set_state_dependent_inputs(StateDependentInputs* law);
   // Integrates from time() to end_time (> time()) with the current inputs; no allocation, no
   // throw. On failure, time() and state() are where the solver last succeeded.
   AdvanceResult advance(double end_time);

@@ -21,31 +21,63 @@ struct StepSignals {
   controller::ControllerOutputs control;
 };
 
+// How the contact forces reach the plant.
+enum class ContactCoupling {
+  sampled,     // evaluated at each communication point and held over the step: the co-simulation
+  continuous,  // evaluated inside every right-hand side call: the monolithic reference; the
+               // controller is still sampled at the communication step
+};
+
 class DirectSimulation {
  public:
-  explicit DirectSimulation(const Scenario& scenario);
+  explicit DirectSimulation(const Scenario& scenario,
+                            ContactCoupling coupling = ContactCoupling::sampled);
+  DirectSimulation(const DirectSimulation&) = delete;  // the plant holds a pointer to contact_law_
+  DirectSimulation& operator=(const DirectSimulation&) = delete;
 
   // Signals at the current communication point (contact and controller already sampled).
   const StepSignals& signals() const { return signals_; }
   double time() const { return signals_.time; }
   std::int64_t steps_taken() const { return steps_; }
 
-  // One communication step t_n -> t_{n+1} = t_0 + (n+1) h. Returns the plant's result; on
-  // failure the simulation stays at t_n.
+  // One communication step t_n -> t_{n+1}, of communication_step, or of contact_step while a
+  // hand is in contact. Points are t_0 + k * tick on an integer tick count (no drift), with
+  // tick = contact_step if set, else communication_step. On failure the simulation stays at t_n.
   plant::AdvanceResult step();
 
  private:
   void sample();  // contact + controller at the plant's current state
 
+  // Contact inside the ODE: both tips' contact wrenches from the state the solver is at.
+  class ContactLaw final : public plant::StateDependentInputs {
+   public:
+    explicit ContactLaw(const DirectSimulation& sim) : sim_(sim) {}
+    void evaluate(double time, const plant::PlantState& state, const plant::PlantInputs& held,
+                  plant::PlantInputs& out) override;
+
+   private:
+    const DirectSimulation& sim_;
+    plant::RobotKinematics kin_;
+  };
+
+  // Both tips against the target at a state: wrenches into `inputs`, results into `results`.
+  void evaluate_contacts(const plant::PlantState& x, const plant::RobotKinematics& kin,
+                         plant::PlantInputs& inputs,
+                         std::array<contact::ContactResult, 2>& results) const;
+
   Scenario scenario_;
   contact::BaseGeometry base_;
   plant::PlantIntegrator plant_;
   controller::CaptureController controller_;
+  ContactLaw contact_law_{*this};
   plant::RobotKinematics kin_;
   plant::PlantInputs inputs_;
   controller::ControllerInputs control_in_;
   StepSignals signals_;
   double start_time_ = 0.0;
+  double tick_ = 0.0;                 // s, the finest communication step
+  std::int64_t ticks_per_step_ = 1;   // communication_step / tick_
+  std::int64_t ticks_ = 0;
   std::int64_t steps_ = 0;
 };
 

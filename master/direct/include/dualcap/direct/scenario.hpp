@@ -17,6 +17,9 @@ struct Scenario {
   Vec2 target_offset = Vec2::Zero();    // m, added to Table 2's target position (midway between the tips)
   Vec2 target_velocity = Vec2::Zero();  // m/s at t = 0 (Table 2: at rest)
   double communication_step = 1e-3;  // s
+  // > 0: a finer communication step while either hand is in contact at the communication point;
+  // communication_step must be a whole multiple of it. 0: off.
+  double contact_step = 0.0;  // s
 
   // The paper's parameter triple (Sec. 6): theta_h in degrees, K_h, V_h in m/s.
   static Scenario paper(double tracking_angle_deg, double speed_ratio, double approach_speed);

@@ -11,6 +11,7 @@ namespace dualcap::scenario {
 struct RunOptions {
   OutcomeRules rules;
   bool stop_when_decided = true;  // false: keep simulating to rules.end_time (for figures)
+  direct::ContactCoupling coupling = direct::ContactCoupling::sampled;
 };
 
 // Observer of every communication point (t = t0 included); recording stays out of the loop.

@@ -1,0 +1,65 @@
+// CaptureController: the controller library (Sec. 4, Eqs. 10-22; capture sequence Sec. 4.2)
+// as an FMI 2.0 Co-Simulation unit. Discrete-time: each fmi2DoStep samples the robot state,
+// the target state and the contact flags set before it, advances the capture sequence and
+// holds the joint torques over the step. The sequence state is part of the FMU state.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "dualcap/controller/capture_controller.hpp"
+#include "robot_parameters.hpp"
+
+namespace dualcap::fmus {
+
+class CaptureControllerUnit final : public RobotUnit {
+ public:
+  CaptureControllerUnit();
+
+  void update_initial_outputs() override;
+  void exit_initialization() override;
+  fmu::StepOutcome do_step(double time, double step) override;
+  void reset() override;
+  void capture_internal_state() override;
+  void restore_internal_state() override;
+
+ private:
+  struct Internal {  // controller::SequenceState without padding
+    std::int64_t built = 0;
+    std::int64_t phase = 0, tracking_arm = -1, last_contact_arm = -1;
+    std::array<std::int64_t, 2> was_in_contact{}, impacts{};
+  };
+
+  controller::ControllerParameters controller_parameters() const;
+  void sample_inputs();
+  void publish(const controller::ControllerOutputs& out);
+  void build();
+
+  // Parameters (the robot's live in plant_)
+  plant::PlantParameters plant_;
+  double tracking_angle_deg_ = 0, speed_ratio_ = 0, contact_angle_deg_ = 0, approach_speed_ = 0;
+  double confluence_offset_ = 0, joint_rate_gain_ = 0, max_joint_torque_ = 0;
+  double singularity_damping_ = 0, manipulability_threshold_ = 0;
+  double rest_speed_ = 0, rest_velocity_ = 0, max_hand_speed_ = 0;
+  // Inputs
+  std::array<double, 6> base_{};  // x, y, theta, vx, vy, omega
+  std::array<std::array<double, plant::kLinksPerArm>, plant::kArms> q_{}, qd_{};
+  std::array<double, 6> target_{};
+  std::array<bool, 2> contact_{};
+  // Outputs
+  std::array<std::array<double, plant::kLinksPerArm>, plant::kArms> tau_{}, qd_cmd_{};
+  int phase_ = 0, tracking_arm_ = 0;
+  std::array<int, 2> impacts_{};
+  bool captured_ = false;
+  std::array<double, 2> manipulability_{}, effective_manipulability_{};
+  double confluence_x_ = 0, confluence_y_ = 0;
+  std::array<std::array<double, 2>, 2> hand_cmd_{};
+
+  std::optional<controller::CaptureController> controller_;
+  controller::ControllerInputs in_;
+  Internal internal_{};
+};
+
+}  // namespace dualcap::fmus

@@ -1,0 +1,248 @@
+#include "dual_arm_plant.hpp"
+
+#include "dualcap/plant/robot_model.hpp"
+#include "dualcap/plant/state.hpp"
+
+namespace dualcap::fmus {
+
+using fmu::Check;
+
+namespace {
+
+constexpr const char* kAxis[] = {"x", "y"};
+
+}  // namespace
+
+DualArmPlant::DualArmPlant()
+    : RobotUnit({.model_name = "DualArmPlant",
+                 .model_identifier = "DualArmPlant",
+                 .description = "Planar free-floating dual-arm space robot and a free cylindrical "
+                                "target (Eq. 1), integrated by SUNDIALS over each communication step",
+                 .default_experiment = {.start_time = 0.0, .stop_time = 30.0, .tolerance = 1e-8,
+                                        .step_size = 1e-3}}) {
+  declare_plant_parameters(params_, true);
+
+  const plant::IntegratorSettings defaults;
+  parameter("init.approach_speed", approach_speed_, 0.25, "m/s",
+            "V_h: initial hand velocities +V_h (hand 1) and -V_h (hand 2) along x with zero robot "
+            "momentum; 0 starts the robot at rest (Table 2, NOTES.md §2)")
+      .library_field("approach_speed");
+  parameter("init.target_spin", target_spin_, 3.0, "rad/s", "Initial spin omega_t of the target (Table 2)")
+      .library_field("target_spin");
+  parameter("init.target_vx", target_vx_, 0.0, "m/s", "Initial target velocity along x");
+  parameter("init.target_vy", target_vy_, 0.0, "m/s", "Initial target velocity along y");
+  parameter("solver.method", method_, static_cast<int>(defaults.method),
+            "Integrator: 0 CVODE Adams, 1 CVODE BDF, 2 ARKODE explicit Runge-Kutta")
+      .min(0).max(2).library_field("method");
+  parameter("solver.rtol", rtol_, defaults.relative_tolerance, "",
+            "Relative tolerance (replaced by fmi2SetupExperiment's tolerance when defined)")
+      .check(Check::positive).library_field("relative_tolerance");
+  parameter("solver.atol", atol_, defaults.absolute_tolerance, "", "Absolute tolerance")
+      .check(Check::positive).library_field("absolute_tolerance");
+  parameter("solver.max_steps", max_steps_, static_cast<int>(defaults.max_internal_steps),
+            "Maximum internal solver steps per communication step")
+      .min(1).library_field("max_internal_steps");
+  parameter("solver.order", order_, defaults.order,
+            "Method order, 0 = the solver's default (Adams 1-12, BDF 1-5, ERK 2-6 or 8)")
+      .min(0).max(12).library_field("order");
+
+  for (int k = 0; k < plant::kArms; ++k) {
+    const std::string arm = "arm" + std::to_string(k + 1);
+    for (int j = 0; j < plant::kLinksPerArm; ++j) {
+      input(fmu::indexed(arm + ".tau", j + 1), inputs_.joint_torque(3 * k + j), 0.0, "N.m",
+            "Torque of joint " + std::to_string(j + 1) + " of arm " + std::to_string(k + 1));
+    }
+  }
+  for (int k = 0; k < plant::kArms; ++k) {
+    const std::string tip = "tip" + std::to_string(k + 1);
+    Wrench2& w = inputs_.tip_wrench[k];
+    for (int a = 0; a < 2; ++a) {
+      input(tip + ".f" + kAxis[a], w.force(a), 0.0, "N",
+            std::string("Contact force on hand tip ") + std::to_string(k + 1) + " along " + kAxis[a]);
+    }
+    input(tip + ".mz", w.moment, 0.0, "N.m",
+          "Contact moment on hand tip " + std::to_string(k + 1) + " about the tip-sphere centre");
+  }
+  for (int a = 0; a < 2; ++a) {
+    input(std::string("target.f") + kAxis[a], inputs_.target_wrench.force(a), 0.0, "N",
+          std::string("Contact force on the target along ") + kAxis[a]);
+  }
+  input("target.mz", inputs_.target_wrench.moment, 0.0, "N.m",
+        "Contact moment on the target about its centre of mass");
+
+  declare_body("base", out_.base, "the base centre of mass");
+  for (int k = 0; k < plant::kArms; ++k) {
+    const std::string arm = "arm" + std::to_string(k + 1);
+    for (int j = 0; j < plant::kLinksPerArm; ++j) {
+      output(fmu::indexed(arm + ".q", j + 1), out_.q[k][j], "rad",
+             "Angle of joint " + std::to_string(j + 1) + " of arm " + std::to_string(k + 1) +
+                 ", relative to the previous link");
+    }
+    for (int j = 0; j < plant::kLinksPerArm; ++j) {
+      output(fmu::indexed(arm + ".qd", j + 1), out_.qd[k][j], "rad/s",
+             "Rate of joint " + std::to_string(j + 1) + " of arm " + std::to_string(k + 1));
+    }
+  }
+  for (int k = 0; k < plant::kArms; ++k) {
+    declare_body("tip" + std::to_string(k + 1), out_.tip[k],
+                 "hand-tip sphere centre " + std::to_string(k + 1) + " (angle: link 3)");
+  }
+  declare_body("target", out_.target, "the target centre of mass");
+  output("robot.px", out_.robot_px, "kg.m/s", "Linear momentum of the robot along x");
+  output("robot.py", out_.robot_py, "kg.m/s", "Linear momentum of the robot along y");
+  output("robot.L", out_.robot_l, "kg.m2/s", "Angular momentum of the robot about the inertial origin");
+  output("target.px", out_.target_px, "kg.m/s", "Linear momentum of the target along x");
+  output("target.py", out_.target_py, "kg.m/s", "Linear momentum of the target along y");
+  output("target.L", out_.target_l, "kg.m2/s", "Angular momentum of the target about the inertial origin");
+  output("robot.energy", out_.robot_energy, "J", "Kinetic energy of the robot");
+  output("target.energy", out_.target_energy, "J", "Kinetic energy of the target");
+
+  bind_internal_state(internal_);
+}
+
+void DualArmPlant::declare_body(const std::string& prefix, BodyOutputs& b, const std::string& what) {
+  output(prefix + ".x", b.x, "m", "Position x of " + what);
+  output(prefix + ".y", b.y, "m", "Position y of " + what);
+  output(prefix + ".theta", b.theta, "rad", "Angle of " + what);
+  output(prefix + ".vx", b.vx, "m/s", "Velocity x of " + what);
+  output(prefix + ".vy", b.vy, "m/s", "Velocity y of " + what);
+  output(prefix + ".omega", b.omega, "rad/s", "Angular velocity of " + what);
+}
+
+std::vector<double> DualArmPlant::parameter_values() const {
+  std::vector<double> v;
+  for (const auto& var : variables()) {
+    if (!var.is_parameter()) continue;
+    v.push_back(var.real ? *var.real : var.integer ? *var.integer : var.boolean ? *var.boolean : 0.0);
+  }
+  return v;
+}
+
+plant::IntegratorSettings DualArmPlant::settings() const {
+  plant::IntegratorSettings s;
+  s.method = static_cast<plant::IntegratorMethod>(method_);
+  s.relative_tolerance = experiment_.tolerance_defined ? experiment_.tolerance : rtol_;
+  s.absolute_tolerance = atol_;
+  s.max_internal_steps = max_steps_;
+  s.order = order_;
+  return s;
+}
+
+plant::PlantState DualArmPlant::initial_state() const {
+  plant::PlantState s = plant::paper_initial_state(params_, target_spin_, approach_speed_);
+  s.qdot[plant::index::target_x] += target_vx_;
+  s.qdot[plant::index::target_y] += target_vy_;
+  return s;
+}
+
+void DualArmPlant::publish(const plant::RobotModel& model, const plant::PlantState& s) {
+  using namespace plant::index;
+  const plant::RobotVector q = s.robot_q();
+  const plant::RobotVector qdot = s.robot_qdot();
+  model.evaluate(q, qdot, kinematics_);
+  auto body = [](BodyOutputs& b, const BodyState2& st) {
+    b = {st.position.x(), st.position.y(), st.angle, st.velocity.x(), st.velocity.y(), st.angular_velocity};
+  };
+  body(out_.base, {{s.q[base_x], s.q[base_y]}, s.q[base_theta], {s.qdot[base_x], s.qdot[base_y]}, s.qdot[base_theta]});
+  for (int k = 0; k < plant::kArms; ++k) {
+    for (int j = 0; j < plant::kLinksPerArm; ++j) {
+      out_.q[k][j] = s.q[arm(k) + j];
+      out_.qd[k][j] = s.qdot[arm(k) + j];
+    }
+    body(out_.tip[k], kinematics_.tips[k].pose_twist);
+  }
+  const BodyState2 target = s.target();
+  body(out_.target, target);
+  const plant::Momentum robot = model.momentum(q, qdot);
+  const plant::Momentum tgt = plant::target_momentum(params_.target, target);
+  out_.robot_px = robot.linear.x();
+  out_.robot_py = robot.linear.y();
+  out_.robot_l = robot.angular;
+  out_.target_px = tgt.linear.x();
+  out_.target_py = tgt.linear.y();
+  out_.target_l = tgt.angular;
+  out_.robot_energy = model.kinetic_energy(kinematics_, qdot);
+  out_.target_energy = plant::target_kinetic_energy(params_.target, target);
+}
+
+void DualArmPlant::update_initial_outputs() {
+  const plant::RobotModel model(params_);  // validates the parameters
+  publish(model, initial_state());
+}
+
+void DualArmPlant::build_integrator() {
+  const plant::IntegratorSettings s = settings();
+  s.validate();
+  integrator_.emplace(params_, s);
+  built_from_ = parameter_values();
+}
+
+void DualArmPlant::exit_initialization() {
+  const plant::PlantState state = initial_state();  // validates the parameters
+  build_integrator();
+  integrator_->reset(experiment_.start_time, state);
+  integrator_->set_inputs(inputs_);
+  publish(integrator_->model(), integrator_->state());
+}
+
+fmu::StepOutcome DualArmPlant::do_step(double time, double step) {
+  integrator_->set_inputs(inputs_);  // held over the step (canInterpolateInputs = false)
+  const plant::AdvanceResult r = integrator_->advance(time + step);  // Eq. (1), robot + target
+  publish(integrator_->model(), integrator_->state());
+  if (r.ok) return fmu::StepOutcome::complete(time + step);
+  failure_ = r.message;  // failure path only
+  return fmu::StepOutcome::partial(r.reached_time, failure_);
+}
+
+void DualArmPlant::reset() {
+  integrator_.reset();
+  experiment_ = {};
+  internal_ = {};
+}
+
+void DualArmPlant::capture_internal_state() {
+  internal_ = {};
+  if (!integrator_) return;
+  const plant::IntegratorSnapshot snap = integrator_->snapshot();
+  internal_.built = 1;
+  internal_.time = snap.time;
+  for (int i = 0; i < plant::kPlantDof; ++i) {
+    internal_.q[i] = snap.state.q[i];
+    internal_.qdot[i] = snap.state.qdot[i];
+  }
+  for (int i = 0; i < plant::kArmDof; ++i) internal_.joint_torque[i] = snap.inputs.joint_torque[i];
+  for (int k = 0; k < plant::kArms; ++k) {
+    internal_.tip_wrench[3 * k] = snap.inputs.tip_wrench[k].force.x();
+    internal_.tip_wrench[3 * k + 1] = snap.inputs.tip_wrench[k].force.y();
+    internal_.tip_wrench[3 * k + 2] = snap.inputs.tip_wrench[k].moment;
+  }
+  internal_.target_wrench = {snap.inputs.target_wrench.force.x(), snap.inputs.target_wrench.force.y(),
+                             snap.inputs.target_wrench.moment};
+  internal_.next_step_hint = snap.next_step_hint;
+}
+
+void DualArmPlant::restore_internal_state() {
+  if (internal_.built == 0) {
+    integrator_.reset();  // a state from before initialization
+    return;
+  }
+  // The variables (parameters included) were restored first: rebuild only if they differ.
+  if (!integrator_ || parameter_values() != built_from_) build_integrator();
+  plant::IntegratorSnapshot snap;
+  snap.time = internal_.time;
+  for (int i = 0; i < plant::kPlantDof; ++i) {
+    snap.state.q[i] = internal_.q[i];
+    snap.state.qdot[i] = internal_.qdot[i];
+  }
+  for (int i = 0; i < plant::kArmDof; ++i) snap.inputs.joint_torque[i] = internal_.joint_torque[i];
+  for (int k = 0; k < plant::kArms; ++k) {
+    snap.inputs.tip_wrench[k].force = {internal_.tip_wrench[3 * k], internal_.tip_wrench[3 * k + 1]};
+    snap.inputs.tip_wrench[k].moment = internal_.tip_wrench[3 * k + 2];
+  }
+  snap.inputs.target_wrench.force = {internal_.target_wrench[0], internal_.target_wrench[1]};
+  snap.inputs.target_wrench.moment = internal_.target_wrench[2];
+  snap.next_step_hint = internal_.next_step_hint;
+  integrator_->restore(snap);  // re-initialises the solver (NOTES.md §6)
+}
+
+}  // namespace dualcap::fmus
