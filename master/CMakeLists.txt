@@ -4,7 +4,10 @@
 #   input/      --set start values, --input tables
 #   observer/   observers: CSV writer, in-memory recorder
 #   algorithm/  communication grid and the run loop over a Simulation
-#   simulation/ a single FMU as a Simulation (systems of several FMUs go beside it)
+#   simulation/ a single FMU as a Simulation
+#   ssp/        SystemStructure.ssd / .ssv / .ssp -> typed system structure
+#   system/     a system checked against its FMUs, its stepping order, SystemSimulation;
+#               system/capture/ is the capture system's description, packed into capture.ssp
 #   cli/        the `dualcap` executable, a thin layer over dualcap_master
 add_library(dualcap_master STATIC
   fmi/archive.cpp
@@ -26,6 +29,14 @@ add_library(dualcap_master STATIC
   algorithm/communication_grid.cpp
   algorithm/run.cpp
   simulation/single_fmu.cpp
+  ssp/xml_reader.cpp
+  ssp/parse_parameter_set.cpp
+  ssp/parse_system_structure.cpp
+  ssp/system_package.cpp
+  system/dependency_graph.cpp
+  system/stepping_order.cpp
+  system/system.cpp
+  system/system_simulation.cpp
 )
 add_library(dualcap::master ALIAS dualcap_master)
 target_include_directories(dualcap_master PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -37,12 +48,15 @@ add_executable(dualcap
   cli/main.cpp
   cli/command_table.cpp
   cli/arguments.cpp
+  cli/simulate_system.cpp
   ${dualcap_cli_commands}
 )
 target_include_directories(dualcap PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(dualcap PRIVATE dualcap::master dualcap::scenario)
 target_compile_definitions(dualcap PRIVATE DUALCAP_VERSION="${PROJECT_VERSION}")
 set_target_properties(dualcap PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+add_subdirectory(system/capture)  # build/capture.ssp: the capture system with its three FMUs
 
 add_subdirectory(direct)    # the physics libraries coupled in-process (baseline, quick runs)
 add_subdirectory(scenario)  # the paper's cases, outcome rules, run summaries

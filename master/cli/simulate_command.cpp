@@ -1,5 +1,6 @@
-// dualcap simulate FILE.fmu [options]: one FMU alone, driven by --set start values and an
-// --input table, its results written as CSV in the FMI cross-check form.
+// dualcap simulate FILE.fmu|FILE.ssd|FILE.ssp [options]: one FMU alone, driven by --set start
+// values and an --input table, or a system of FMUs (simulate_system.cpp); the results written
+// as CSV in the FMI cross-check form.
 #include <array>
 #include <cstdio>
 #include <memory>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "arguments.hpp"
+#include "simulate_system.hpp"
 #include "dualcap/master/algorithm/simulation.hpp"
 #include "dualcap/master/fmi/fmu.hpp"
 #include "dualcap/master/input/input_table.hpp"
@@ -28,14 +30,21 @@ constexpr std::array kFlags{
     Flag{"--set", "NAME=VALUE", Arity::Repeated, "start value of a parameter or input, applied before initialization"},
     Flag{"--input", "FILE.csv", Arity::One, "input table: first column time, one column per input (Reals linear, others held)"},
     Flag{"--output", "FILE.csv", Arity::One, "results file (default: standard output)"},
-    Flag{"--variables", "NAME", Arity::List, "variables to record (default: all outputs)"},
+    Flag{"--variables", "NAME", Arity::List, "variables to record (default: all outputs; a system's: its output connectors, else every component output)"},
     Flag{"--log-level", "LEVEL", Arity::One, "error, warning (default), info or debug (debug also turns on the FMU's debug logging)"},
+    Flag{"--algorithm", "NAME", Arity::One, "system: gauss-seidel (default, in dependency order) or jacobi"},
+    Flag{"--refine-while", "SIGNAL", Arity::Repeated, "system: use --refine-step while this Boolean (component.variable) is true"},
+    Flag{"--refine-step", "H", Arity::One, "system: the finer communication step used while a --refine-while signal is true"},
+    Flag{"--parameters", "FILE.ssv", Arity::One, "system: a parameter set (names component.variable) over the .ssd's bindings"},
+    Flag{"--error-tolerance", "TOL", Arity::One, "system: error-controlled step with rollback (not available in this version)"},
 };
 
 constexpr CommandSyntax kSyntax{
-    "simulate", "FILE.fmu", 1, 1,
-    "Runs an FMI 2.0 co-simulation FMU from start to stop with communication points start + n * step\n"
-    "(the last step lands on the stop time) and writes \"time\" and the recorded variables as CSV.",
+    "simulate", "FILE.fmu|FILE.ssd|FILE.ssp", 1, 1,
+    "Runs an FMI 2.0 co-simulation FMU, or a system of FMUs described in SSP 1.0 (a SystemStructure.ssd\n"
+    "or an .ssp archive), from start to stop with communication points start + n * step (the last\n"
+    "step lands on the stop time) and writes \"time\" and the recorded variables as CSV. In a system,\n"
+    "--set and --variables take component.variable names.",
     kFlags};
 
 bool has_extension(const std::string& file, std::string_view extension) {
@@ -51,14 +60,15 @@ int simulate_main(std::span<const std::string_view> words) {
     return 0;
   }
   const std::string file = args.operands().front();
-  if (has_extension(file, ".ssd") || has_extension(file, ".ssp")) {
-    throw UsageError(file + ": system descriptions (.ssd/.ssp) are not supported by this version yet");
-  }
   LoadOptions options;
   if (const auto level = args.value("--log-level")) {
     const auto parsed = parse_log_level(*level);
     if (!parsed) throw UsageError("--log-level: \"" + *level + "\" is not error, warning, info or debug");
     options.logger = Logger(*parsed);
+  }
+  if (has_extension(file, ".ssd") || has_extension(file, ".ssp")) return simulate_system(args, file, std::move(options));
+  for (const auto flag : kSystemOnlyFlags) {
+    if (args.has(flag)) throw UsageError(std::string(flag) + " applies to systems (.ssd/.ssp), not to a single FMU");
   }
   // Numbers are checked before the FMU is unpacked: a typo costs nothing.
   const auto start = args.number("--start");

@@ -52,7 +52,12 @@ bool XmlReader::is(const XMLElement& element, std::string_view ns, std::string_v
   return n.ns == ns && n.local == local;
 }
 
-std::string XmlReader::tag(const XMLElement& element) { return "<" + std::string(element.Name()) + ">"; }
+std::string XmlReader::tag(const XMLElement& element) {
+  std::string text = element.Name();  // appended, not "<" + std::string(...): GCC 12's -Wrestrict misfires on that
+  text.insert(text.begin(), '<');
+  text += '>';
+  return text;
+}
 
 std::string XmlReader::required(const XMLElement& element, const char* attribute) const {
   const char* value = element.Attribute(attribute);

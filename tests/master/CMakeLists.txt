@@ -39,6 +39,7 @@ dualcap_test_fmu(dahlquist)
 dualcap_test_fmu(bouncing_ball)
 dualcap_test_fmu(feedthrough RESOURCES)
 dualcap_test_fmu(discard)
+dualcap_test_fmu(coupled_dahlquist)  # for the system tests (tests/system)
 
 # The Dahlquist binary without fmi2DoStep, for the missing-symbol refusal.
 add_library(test_fmu_dahlquist_no_do_step MODULE test_fmus/test_fmu.c test_fmus/dahlquist.c)
@@ -82,7 +83,8 @@ if(XMLLINT)
       ${CMAKE_CURRENT_SOURCE_DIR}/test_fmus/dahlquist.xml
       ${CMAKE_CURRENT_SOURCE_DIR}/test_fmus/bouncing_ball.xml
       ${CMAKE_CURRENT_SOURCE_DIR}/test_fmus/feedthrough.xml
-      ${CMAKE_CURRENT_SOURCE_DIR}/test_fmus/discard.xml)
+      ${CMAKE_CURRENT_SOURCE_DIR}/test_fmus/discard.xml
+      ${CMAKE_CURRENT_SOURCE_DIR}/test_fmus/coupled_dahlquist.xml)
   set_tests_properties(master.test_fmus_validate_against_fmi2_schema PROPERTIES LABELS master)
 else()  # a missing validator must not look like a pass
   add_test(NAME master.test_fmus_validate_against_fmi2_schema COMMAND ${CMAKE_COMMAND} -E false)

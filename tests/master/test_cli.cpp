@@ -202,7 +202,7 @@ TEST_F(Cli, BadArgumentsGiveOneClearMessageAndExit2) {
   const auto bad_csv = work("bad.csv");
   testing::write_text(bad_csv, "time,real_in\n0,1\n0.5,one\n");
   const std::vector<UsageCase> cases{
-      {{"simulate"}, "dualcap simulate: error: missing FILE.fmu\n"},
+      {{"simulate"}, "dualcap simulate: error: missing FILE.fmu|FILE.ssd|FILE.ssp\n"},
       {{"simulate", fmu("dahlquist.fmu"), "--stpo", "1"}, "dualcap simulate: error: unknown option \"--stpo\"\n"},
       {{"simulate", fmu("dahlquist.fmu"), "--stop", "soon"}, "dualcap simulate: error: --stop: \"soon\" is not a finite number\n"},
       {{"simulate", fmu("dahlquist.fmu"), "--stop"}, "dualcap simulate: error: --stop needs a value (T)\n"},
@@ -221,7 +221,8 @@ TEST_F(Cli, BadArgumentsGiveOneClearMessageAndExit2) {
        "dualcap simulate: error: communication step must be finite and > 0 (got 0)\n"},
       {{"simulate", fmu("dahlquist.fmu"), "--variables", "y"},
        "dualcap simulate: error: --variables: no variable named \"y\" in model \"Dahlquist\"\n"},
-      {{"simulate", work("system.ssp").string()}, "system descriptions (.ssd/.ssp) are not supported"},
+      {{"simulate", fmu("dahlquist.fmu"), "--algorithm", "jacobi"},
+       "dualcap simulate: error: --algorithm applies to systems (.ssd/.ssp), not to a single FMU\n"},
       {{"info", fmu("dahlquist.fmu"), "extra"}, "dualcap info: error: unexpected operand \"extra\"\n"},
   };
   for (const auto& c : cases) {

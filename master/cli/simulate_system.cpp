@@ -1,0 +1,117 @@
+#include "simulate_system.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <memory>
+
+#include "dualcap/master/algorithm/simulation.hpp"
+#include "dualcap/master/model/value_text.hpp"
+#include "dualcap/master/observer/csv_writer.hpp"
+#include "dualcap/master/ssp/parse_system_structure.hpp"
+#include "dualcap/master/ssp/system_package.hpp"
+#include "dualcap/master/system/system.hpp"
+#include "dualcap/master/system/system_simulation.hpp"
+
+namespace dualcap::cli {
+
+using namespace dualcap::master;
+
+namespace {
+
+// Start, stop and step where the command line gives none: the .ssd's DefaultExperiment and our
+// annotation, else the smallest DefaultExperiment stepSize of the FMUs, else (stop - start)/500.
+RunSettings system_run_settings(const System& system, const Arguments& args) {
+  RunSettings settings;
+  settings.start = args.number("--start").value_or(system.start_time().value_or(0.0));
+  settings.stop = args.number("--stop").value_or(system.stop_time().value_or(settings.start + 1.0));
+  std::optional<double> step = args.number("--step");
+  if (!step) step = system.hints().step_size;
+  if (!step) {
+    for (const auto& c : system.components()) {
+      if (const auto h = c.model().default_experiment.step_size) step = step ? std::min(*step, *h) : *h;
+    }
+  }
+  settings.step = step.value_or((settings.stop - settings.start) / 500.0);
+  settings.output_interval = args.number("--output-interval");
+  return settings;
+}
+
+void log_order(const System& system, const SystemSimulation& simulation, const Logger& logger) {
+  if (!logger.enabled(LogLevel::Info)) return;
+  std::string text = "system " + model::in_quotes(system.name()) + ": " + std::string(to_string(simulation.algorithm()));
+  text += simulation.algorithm() == CouplingAlgorithm::GaussSeidel ? ", stepping order " : ", units ";
+  for (std::size_t i = 0; i < system.order().gauss_seidel.size(); ++i) {
+    text += (i ? ", " : "") + system.components()[system.order().gauss_seidel[i]].name;
+  }
+  logger.log({LogLevel::Info, {}, {}, text});
+  for (const std::size_t k : system.order().lagging) {
+    const auto& c = system.couplings()[k];
+    logger.log({LogLevel::Info, {}, {},
+                "coupling " + system.name_of(c.from) + " -> " + system.name_of(c.to) + " (line " + std::to_string(c.line) +
+                    ") runs against the stepping order: it delivers the previous step's value"});
+  }
+}
+
+}  // namespace
+
+int simulate_system(const Arguments& args, const std::string& file, LoadOptions options) {
+  // Numbers are checked before anything is unpacked: a typo costs nothing.
+  for (const auto* flag : {"--start", "--stop", "--step", "--output-interval", "--refine-step"}) (void)args.number(flag);
+  if (args.has("--input")) {
+    throw UsageError("--input drives the inputs of a single FMU; a system's inputs come from its connections, "
+                     "its parameter bindings and --set");
+  }
+  if (args.has("--error-tolerance")) {
+    throw UsageError("--error-tolerance: the error-controlled communication step (with rollback through "
+                     "fmi2GetFMUstate/fmi2SetFMUstate) is not available in this version; use --step, or "
+                     "--refine-while SIGNAL --refine-step H for a finer step while a signal is true");
+  }
+  SystemSetup setup;
+  if (const auto name = args.value("--algorithm")) {
+    const auto algorithm = parse_coupling_algorithm(*name);
+    if (!algorithm) throw UsageError("--algorithm: \"" + *name + "\" is not gauss-seidel or jacobi");
+    setup.algorithm = *algorithm;
+  }
+  const auto refine_step = args.number("--refine-step");
+  const auto refine_signals = args.values("--refine-while");
+  if (refine_step.has_value() != !refine_signals.empty()) {
+    throw UsageError("--refine-while SIGNAL and --refine-step H go together");
+  }
+  if (refine_step) setup.refinement = StepRefinement{{refine_signals.begin(), refine_signals.end()}, *refine_step};
+
+  const auto package = ssp::SystemPackage::open(file, options.limits, options.temp_parent);
+  ssp::SystemStructure structure = package.structure();
+  if (const auto parameters = args.value("--parameters")) {
+    ssp::ParameterBinding binding;
+    binding.source = *parameters;
+    binding.values = ssp::read_parameter_set(*parameters);
+    structure.bindings.push_back(std::move(binding));  // after the .ssd's own: takes precedence
+  }
+  const System system = System::load(structure, options);
+  if (!args.has("--algorithm") && system.hints().algorithm) {
+    setup.algorithm = *parse_coupling_algorithm(*system.hints().algorithm);
+  }
+  for (const auto& assignment : args.values("--set")) setup.start_values.push_back(parse_system_start_value(system, assignment));
+  const auto recorded = args.values("--variables");
+  setup.recorded.assign(recorded.begin(), recorded.end());
+  const RunSettings settings = system_run_settings(system, args);
+
+  SystemSimulation simulation(system, std::move(setup));
+  log_order(system, simulation, options.logger);
+  std::unique_ptr<CsvWriter> writer;
+  if (const auto output = args.value("--output")) {
+    writer = std::make_unique<CsvWriter>(std::filesystem::path(*output));
+  } else {
+    writer = std::make_unique<CsvWriter>(stdout);
+  }
+  Observer* observers[] = {writer.get()};
+  run(simulation, settings, observers);
+  if (simulation.refined_steps() > 0 && options.logger.enabled(LogLevel::Info)) {
+    options.logger.log({LogLevel::Info, {}, {},
+                        std::to_string(simulation.refined_steps()) + " communication steps refined into " +
+                            std::to_string(simulation.sub_steps()) + " sub-steps"});
+  }
+  return 0;
+}
+
+}  // namespace dualcap::cli

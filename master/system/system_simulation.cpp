@@ -1,0 +1,387 @@
+#include "dualcap/master/system/system_simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <type_traits>
+#include <utility>
+#include <variant>
+
+#include "dualcap/master/algorithm/communication_grid.hpp"
+#include "dualcap/master/model/value_text.hpp"
+
+namespace dualcap::master {
+
+using model::VariableType;
+
+std::string_view to_string(CouplingAlgorithm algorithm) noexcept {
+  return algorithm == CouplingAlgorithm::Jacobi ? "jacobi" : "gauss-seidel";
+}
+
+std::optional<CouplingAlgorithm> parse_coupling_algorithm(std::string_view text) noexcept {
+  if (text == "gauss-seidel") return CouplingAlgorithm::GaussSeidel;
+  if (text == "jacobi") return CouplingAlgorithm::Jacobi;
+  return std::nullopt;
+}
+
+namespace {
+
+constexpr std::size_t kStringCapacity = 64;  // strings longer than this allocate when they grow
+
+}  // namespace
+
+SystemSimulation::SystemSimulation(const System& system, SystemSetup setup)
+    : system_(&system), algorithm_(setup.algorithm), order_(system.order().gauss_seidel) {
+  const auto components = system.components();
+  units_.reserve(components.size());
+  for (const auto& c : components) {
+    units_.push_back(Unit{Instance(c.fmu, c.name, setup.instance_options), c.start_values, {}, {}, {}, {}, {}, {}, {}, {}, {}});
+  }
+  // --set over the bindings; a system connector keeps its value in system_values_.
+  for (std::size_t i = 0; i < system.connectors().size(); ++i) {
+    system_values_.emplace_back(Port{Port::kSystem, i}, system.connectors()[i].value);
+  }
+  for (auto& start : setup.start_values) {
+    if (start.port.is_system()) {
+      system_values_[start.port.index].second = std::move(start.value);
+      continue;
+    }
+    auto& list = units_[start.port.component].start_values;
+    const auto it = std::find_if(list.begin(), list.end(), [&](const StartValue& s) { return s.variable == start.port.index; });
+    if (it != list.end()) {
+      it->value = std::move(start.value);
+    } else {
+      list.push_back({start.port.index, std::move(start.value)});
+    }
+  }
+
+  // ---- what is recorded
+  std::vector<Port> recorded;
+  if (!setup.recorded.empty()) {
+    for (const auto& name : setup.recorded) {
+      const auto port = system.find(name);
+      if (!port) {
+        throw std::invalid_argument("--variables: no variable " + model::in_quotes(name) +
+                                    " in the system (names are component.variable, or a system connector)");
+      }
+      recorded.push_back(*port);
+    }
+  } else {
+    for (std::size_t i = 0; i < system.connectors().size(); ++i) {
+      if (system.connectors()[i].kind == ssp::ConnectorKind::Output) recorded.push_back({Port::kSystem, i});
+    }
+    if (recorded.empty()) {
+      for (std::size_t c = 0; c < components.size(); ++c) {
+        for (const auto& output : components[c].model().model_structure.outputs) recorded.push_back({c, output.variable});
+      }
+    }
+  }
+  std::vector<Port> refine;
+  if (setup.refinement) {
+    const auto& r = *setup.refinement;
+    if (!(std::isfinite(r.step) && r.step > 0.0)) {
+      throw std::invalid_argument("--refine-step must be finite and > 0 (got " + model::to_text(r.step) + ")");
+    }
+    if (r.while_true.empty()) throw std::invalid_argument("--refine-step needs --refine-while SIGNAL");
+    for (const auto& name : r.while_true) {
+      const auto port = system.find(name);
+      if (!port) throw std::invalid_argument("--refine-while: no variable " + model::in_quotes(name) + " in the system");
+      if (system.type_of(*port) != VariableType::Boolean) {
+        throw std::invalid_argument("--refine-while " + name + ": the signal is " +
+                                    std::string(model::to_string(system.type_of(*port))) + ", not Boolean");
+      }
+      refine.push_back(*port);
+    }
+    for (const auto& c : components) {
+      if (!c.fmu->co_simulation().can_handle_variable_communication_step_size) {
+        throw std::invalid_argument("--refine-step: component " + model::in_quotes(c.name) +
+                                    " cannot change its communication step (canHandleVariableCommunicationStepSize "
+                                    "is false)");
+      }
+    }
+    refine_step_ = r.step;
+  }
+
+  // ---- the signal table: every unit's reads in consecutive slots per type
+  auto source_of = [&](const Port& port) -> Port {
+    // A system output shows the component output that drives it.
+    if (port.is_system() && system.connectors()[port.index].kind == ssp::ConnectorKind::Output) {
+      if (const auto k = system.driver_of(port)) return system.couplings()[*k].from;
+    }
+    return port;
+  };
+  std::vector<std::vector<std::size_t>> reads(components.size());
+  auto want = [&](const Port& p) {
+    if (p.is_system()) return;
+    auto& list = reads[p.component];
+    if (std::find(list.begin(), list.end(), p.index) == list.end()) list.push_back(p.index);
+  };
+  for (const auto& k : system.couplings()) want(k.from);
+  for (const auto& p : recorded) want(source_of(p));
+  for (const auto& p : refine) want(source_of(p));
+  for (std::size_t c = 0; c < components.size(); ++c) {
+    const auto& model = components[c].model();
+    auto& unit = units_[c];
+    auto allocate = [&](Read& read, Table table, auto accepts, auto& storage) {
+      read.first = storage.size();
+      for (const std::size_t v : reads[c]) {
+        if (!accepts(model.variables[v].type)) continue;
+        read.vr.push_back(model.variables[v].value_reference);
+        slots_.push_back({Port{c, v}, Slot{table, storage.size()}});
+        storage.emplace_back();
+      }
+    };
+    allocate(unit.reals, Table::Real, [](VariableType t) { return t == VariableType::Real; }, reals_);
+    allocate(unit.integers, Table::Integer,
+             [](VariableType t) { return t == VariableType::Integer || t == VariableType::Enumeration; }, integers_);
+    allocate(unit.booleans, Table::Boolean, [](VariableType t) { return t == VariableType::Boolean; }, booleans_);
+    allocate(unit.strings, Table::String, [](VariableType t) { return t == VariableType::String; }, strings_);
+    unit.string_buffer.resize(unit.strings.vr.size(), nullptr);
+  }
+  for (auto& text : strings_) text.reserve(kStringCapacity);
+  // System connectors that are sources (or undriven outputs) hold their own value.
+  for (std::size_t i = 0; i < system.connectors().size(); ++i) {
+    const Port port{Port::kSystem, i};
+    if (source_of(port) == port) (void)slot_of(port);
+  }
+
+  // ---- the writes: every coupled input of a component
+  for (const auto& k : system.couplings()) {
+    if (k.to.is_system()) continue;
+    auto& unit = units_[k.to.component];
+    const auto& variable = components[k.to.component].model().variables[k.to.index];
+    const Slot from = find_slot(k.from);
+    auto add = [&](auto& write) {
+      write.vr.push_back(variable.value_reference);
+      write.source.push_back(from.index);
+      write.buffer.emplace_back();
+    };
+    switch (from.table) {
+      case Table::Real: add(unit.real_inputs); break;
+      case Table::Integer: add(unit.integer_inputs); break;
+      case Table::Boolean: add(unit.boolean_inputs); break;
+      case Table::String: add(unit.string_inputs); break;
+    }
+  }
+
+  // ---- channels
+  std::size_t next_number = 0, next_string = 0;
+  for (const auto& port : recorded) {
+    const auto type = system.type_of(port);
+    Channel channel{system.name_of(port), type, system.unit_of(port), 0};
+    channel.slot = type == VariableType::String ? next_string++ : next_number++;
+    channels_.push_back(std::move(channel));
+    channel_slots_.push_back(find_slot(source_of(port)));
+  }
+  numbers_.resize(next_number);
+  texts_.resize(next_string);
+  for (const auto& port : refine) refine_slots_.push_back(find_slot(source_of(port)).index);
+}
+
+SystemSimulation::Slot SystemSimulation::slot_of(const Port& port) {
+  for (const auto& [p, slot] : slots_) {
+    if (p == port) return slot;
+  }
+  const auto type = system_->type_of(port);
+  Slot slot;
+  switch (type) {
+    case VariableType::Real: slot = {Table::Real, reals_.size()}; reals_.emplace_back(); break;
+    case VariableType::Integer:
+    case VariableType::Enumeration: slot = {Table::Integer, integers_.size()}; integers_.emplace_back(); break;
+    case VariableType::Boolean: slot = {Table::Boolean, booleans_.size()}; booleans_.emplace_back(); break;
+    case VariableType::String:
+      slot = {Table::String, strings_.size()};
+      strings_.emplace_back().reserve(kStringCapacity);
+      break;
+  }
+  slots_.push_back({port, slot});
+  return slot;
+}
+
+SystemSimulation::Slot SystemSimulation::find_slot(const Port& port) const {
+  for (const auto& [p, slot] : slots_) {
+    if (p == port) return slot;
+  }
+  throw std::logic_error("SystemSimulation: no slot for " + system_->name_of(port));
+}
+
+bool SystemSimulation::can_handle_variable_step() const {
+  return std::all_of(units_.begin(), units_.end(), [](const Unit& u) {
+    return u.instance.fmu().co_simulation().can_handle_variable_communication_step_size;
+  });
+}
+
+void SystemSimulation::set_inputs(Unit& unit) {
+  auto gather = [](auto& write, const auto& table) {
+    for (std::size_t i = 0; i < write.vr.size(); ++i) write.buffer[i] = table[write.source[i]];
+  };
+  if (!unit.real_inputs.vr.empty()) {
+    gather(unit.real_inputs, reals_);
+    unit.instance.set_real(unit.real_inputs.vr, unit.real_inputs.buffer);
+  }
+  if (!unit.integer_inputs.vr.empty()) {
+    gather(unit.integer_inputs, integers_);
+    unit.instance.set_integer(unit.integer_inputs.vr, unit.integer_inputs.buffer);
+  }
+  if (!unit.boolean_inputs.vr.empty()) {
+    gather(unit.boolean_inputs, booleans_);
+    unit.instance.set_boolean(unit.boolean_inputs.vr, unit.boolean_inputs.buffer);
+  }
+  if (!unit.string_inputs.vr.empty()) {
+    auto& w = unit.string_inputs;
+    for (std::size_t i = 0; i < w.vr.size(); ++i) w.buffer[i] = strings_[w.source[i]].c_str();
+    unit.instance.set_string(w.vr, w.buffer);
+  }
+}
+
+void SystemSimulation::get_outputs(Unit& unit) {
+  if (!unit.reals.vr.empty()) {
+    unit.instance.get_real(unit.reals.vr, std::span(reals_).subspan(unit.reals.first, unit.reals.vr.size()));
+  }
+  if (!unit.integers.vr.empty()) {
+    unit.instance.get_integer(unit.integers.vr, std::span(integers_).subspan(unit.integers.first, unit.integers.vr.size()));
+  }
+  if (!unit.booleans.vr.empty()) {
+    unit.instance.get_boolean(unit.booleans.vr, std::span(booleans_).subspan(unit.booleans.first, unit.booleans.vr.size()));
+  }
+  // Strings last: the FMU's string buffers stay valid only until its next call.
+  if (!unit.strings.vr.empty()) {
+    unit.instance.get_string(unit.strings.vr, unit.string_buffer);
+    for (std::size_t i = 0; i < unit.strings.vr.size(); ++i) {
+      strings_[unit.strings.first + i].assign(unit.string_buffer[i] != nullptr ? unit.string_buffer[i] : "");
+    }
+  }
+}
+
+void SystemSimulation::set_one(std::size_t component, std::size_t variable, Slot from) {
+  auto& instance = units_[component].instance;
+  const Instance::ValueReference vr[] = {system_->components()[component].model().variables[variable].value_reference};
+  switch (from.table) {
+    case Table::Real: instance.set_real(vr, std::span(reals_).subspan(from.index, 1)); break;
+    case Table::Integer: instance.set_integer(vr, std::span(integers_).subspan(from.index, 1)); break;
+    case Table::Boolean: instance.set_boolean(vr, std::span(booleans_).subspan(from.index, 1)); break;
+    case Table::String: {
+      const fmi2::fmi2String value[] = {strings_[from.index].c_str()};
+      instance.set_string(vr, value);
+      break;
+    }
+  }
+}
+
+void SystemSimulation::get_one(std::size_t component, std::size_t variable, Slot into) {
+  auto& instance = units_[component].instance;
+  const Instance::ValueReference vr[] = {system_->components()[component].model().variables[variable].value_reference};
+  switch (into.table) {
+    case Table::Real: instance.get_real(vr, std::span(reals_).subspan(into.index, 1)); break;
+    case Table::Integer: instance.get_integer(vr, std::span(integers_).subspan(into.index, 1)); break;
+    case Table::Boolean: instance.get_boolean(vr, std::span(booleans_).subspan(into.index, 1)); break;
+    case Table::String: {
+      fmi2::fmi2String value[] = {nullptr};
+      instance.get_string(vr, value);
+      strings_[into.index].assign(value[0] != nullptr ? value[0] : "");
+      break;
+    }
+  }
+}
+
+void SystemSimulation::initialize(double start, double stop) {
+  for (auto& unit : units_) {
+    unit.instance.setup_experiment(start, stop, unit.instance.model().default_experiment.tolerance);
+    apply_start_values(unit.instance, unit.start_values, StartPhase::Instantiated);
+  }
+  for (auto& unit : units_) unit.instance.enter_initialization_mode();
+  for (auto& unit : units_) apply_start_values(unit.instance, unit.start_values, StartPhase::Initialization);
+  // The system's own inputs and parameters: constants in the table.
+  for (const auto& [port, value] : system_values_) {
+    const auto kind = system_->connectors()[port.index].kind;
+    if (kind == ssp::ConnectorKind::Output) continue;
+    const Slot slot = find_slot(port);
+    std::visit(
+        [&](const auto& v) {
+          using T = std::decay_t<decltype(v)>;
+          if constexpr (std::is_same_v<T, double>) reals_[slot.index] = v;
+          else if constexpr (std::is_same_v<T, std::int32_t>) integers_[slot.index] = v;
+          else if constexpr (std::is_same_v<T, bool>) booleans_[slot.index] = v ? fmi2::fmi2True : fmi2::fmi2False;
+          else strings_[slot.index] = v;
+        },
+        value);
+  }
+  // Get-after-set is allowed in initialization mode: propagate in dependency order, so every
+  // output is read after the inputs it depends on have their final values.
+  const auto couplings = system_->couplings();
+  for (const auto& k : couplings) {
+    if (k.from.is_system() && !k.to.is_system()) set_one(k.to.component, k.to.index, find_slot(k.from));
+  }
+  for (const auto& step : system_->order().initialization) {
+    if (step.action == InitializationStep::Action::SetInput) {
+      set_one(step.component, step.variable, find_slot(couplings[step.coupling].from));
+    } else {
+      get_one(step.component, step.variable, find_slot(Port{step.component, step.variable}));
+    }
+  }
+  for (auto& unit : units_) unit.instance.exit_initialization_mode();
+  for (auto& unit : units_) get_outputs(unit);
+}
+
+bool SystemSimulation::refinement_active() const noexcept {
+  for (const std::size_t slot : refine_slots_) {
+    if (booleans_[slot] != fmi2::fmi2False) return true;
+  }
+  return false;
+}
+
+void SystemSimulation::communication_step(double time, double step_size) {
+  if (algorithm_ == CouplingAlgorithm::GaussSeidel) {
+    // Each unit steps on the newest values: those of the units before it in the order.
+    for (const std::size_t u : order_) {
+      auto& unit = units_[u];
+      set_inputs(unit);
+      unit.instance.do_step(time, step_size);
+      get_outputs(unit);
+    }
+    return;
+  }
+  // Jacobi: every unit on the values of `time`; nothing is read before everyone has stepped.
+  for (const std::size_t u : order_) set_inputs(units_[u]);
+  for (const std::size_t u : order_) units_[u].instance.do_step(time, step_size);
+  for (const std::size_t u : order_) get_outputs(units_[u]);
+}
+
+void SystemSimulation::step(double time, double step_size) {
+  if (refine_step_ > 0.0 && refinement_active()) {
+    // Sub-steps of equal length; the points are computed from `time`, so they do not drift and
+    // the last one is the end of the communication step exactly.
+    const double parts = std::ceil(step_size / refine_step_ - CommunicationGrid::kGridTolerance);
+    const auto count = static_cast<std::int64_t>(std::max(1.0, parts));
+    double from = time;
+    for (std::int64_t k = 1; k <= count; ++k) {
+      const double to = k == count ? time + step_size : time + step_size * static_cast<double>(k) / static_cast<double>(count);
+      communication_step(from, to - from);
+      from = to;
+    }
+    ++refined_steps_;
+    sub_steps_ += count;
+    return;
+  }
+  communication_step(time, step_size);
+}
+
+Sample SystemSimulation::sample() {
+  for (std::size_t c = 0; c < channels_.size(); ++c) {
+    const Slot slot = channel_slots_[c];
+    const std::size_t at = channels_[c].slot;
+    switch (slot.table) {
+      case Table::Real: numbers_[at] = reals_[slot.index]; break;
+      case Table::Integer: numbers_[at] = integers_[slot.index]; break;
+      case Table::Boolean: numbers_[at] = booleans_[slot.index] != fmi2::fmi2False ? 1.0 : 0.0; break;
+      case Table::String: texts_[at] = strings_[slot.index]; break;
+    }
+  }
+  return Sample{channels_, numbers_, texts_};
+}
+
+void SystemSimulation::terminate() {
+  for (auto& unit : units_) unit.instance.terminate();
+}
+
+}  // namespace dualcap::master
