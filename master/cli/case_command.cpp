@@ -1,0 +1,95 @@
+// dualcap case 1|2|3: one of the paper's cases (Sec. 6.1), with --set changes, written as
+// trajectory.csv, summary.json and case.json, and drawn (snapshots, angular velocities, GIF).
+#include <array>
+#include <cstdio>
+#include <string>
+
+#include "arguments.hpp"
+#include "dualcap/sweep/case_run.hpp"
+#include "dualcap/sweep/figures.hpp"
+#include "dualcap/sweep/parameter_table.hpp"
+
+namespace dualcap::cli {
+namespace {
+
+constexpr std::array kFlags{
+    Flag{"--out", "DIR", Arity::One, "output directory (default: caseN)"},
+    Flag{"--set", "NAME=VALUE", Arity::Repeated, "change a parameter (names: --list-parameters)"},
+    Flag{"--run-on", "", Arity::Switch, "keep simulating to end_time once the outcome is decided (for the figures)"},
+    Flag{"--engine", "KIND", Arity::One, "fmu (the three FMUs through the master, default) or direct (the libraries in-process)"},
+    Flag{"--system", "FILE", Arity::One, "the capture system for --engine fmu, .ssp or .ssd (default: this build's)"},
+    Flag{"--output-interval", "H", Arity::One, "time between trajectory rows in s (default 0.005; 0: every communication point)"},
+    Flag{"--no-figures", "", Arity::Switch, "write the CSV and JSON only"},
+    Flag{"--list-parameters", "", Arity::Switch, "list the parameter names with unit, default and meaning, and exit"},
+};
+
+constexpr CommandSyntax kSyntax{
+    "case", "1|2|3", 0, 1,
+    "Runs one of the paper's representative cases (Sec. 6.1) and writes into DIR: trajectory.csv\n"
+    "(robot and target per output point), summary.json (outcome, reason, capture time, impacts,\n"
+    "final angular velocities, max normal force), case.json (every parameter's value) and the\n"
+    "figures snapshots.png, angular_velocity.png and animation.gif.",
+    kFlags};
+
+}  // namespace
+
+int case_main(std::span<const std::string_view> words) {
+  const Arguments args = parse_arguments(kSyntax, words);
+  if (args.help()) {
+    std::fputs(help_text(kSyntax).c_str(), stdout);
+    return 0;
+  }
+  if (args.has("--list-parameters")) {
+    std::fputs(sweep::parameter_table().listing(sweep::RunSpec{}).c_str(), stdout);
+    return 0;
+  }
+  if (args.operands().empty()) throw UsageError("missing 1|2|3");
+  const std::string& number = args.operands().front();
+  const auto paper = number.size() == 1 ? scenario::paper_case(number[0] - '0') : std::nullopt;
+  if (!paper) throw UsageError("the case is 1, 2 or 3 (got \"" + number + "\")");
+
+  sweep::CaseSettings settings;
+  settings.paper = *paper;
+  settings.spec = sweep::RunSpec::paper_case(*paper);
+  const auto sets = args.values("--set");
+  settings.assignments.assign(sets.begin(), sets.end());
+  sweep::apply(settings.spec, sweep::parse_assignments(sets));
+  settings.spec.options.stop_when_decided = !args.has("--run-on");
+  const std::string engine = args.value("--engine").value_or("fmu");
+  const auto kind = sweep::parse_engine_kind(engine);
+  if (!kind) throw UsageError("--engine: \"" + engine + "\" is not fmu or direct");
+  sweep::EngineOptions engine_options;
+  if (const auto system = args.value("--system")) {
+    if (*kind != sweep::EngineKind::fmu) throw UsageError("--system goes with --engine fmu");
+    engine_options.system_file = *system;
+  }
+  settings.engine = sweep::engine_factory(*kind, engine_options);
+  settings.engine_name = engine_options.system_file.empty() ? engine : engine + " " + engine_options.system_file;
+  settings.out_dir = args.value("--out").value_or("case" + number);
+  if (const auto h = args.number("--output-interval")) {
+    if (*h < 0) throw UsageError("--output-interval must be >= 0");
+    settings.output_interval = *h;
+  }
+
+  const sweep::CaseReport report = sweep::run_case(settings);
+  const auto& v = report.summary.verdict;
+  std::printf("case %d (theta_h = %g deg, K_h = %g, V_h = %g m/s), engine %s: %s at t = %.3f s\n", paper->number,
+              paper->tracking_angle_deg, paper->speed_ratio, paper->approach_speed, engine.c_str(),
+              scenario::to_string(v.outcome), v.time);
+  std::printf("  %s; impacts %d + %d; final omega target %.4f, base %.4f rad/s; max normal force %.3g N\n",
+              v.reason.c_str(), report.summary.impacts[0], report.summary.impacts[1], report.summary.final_target_spin,
+              report.summary.final_base_spin, report.summary.max_normal_force);
+  std::printf("  paper: %s (%s)\n", scenario::to_string(paper->paper_outcome), paper->paper_statement);
+  std::printf("  wrote %s (%ld rows), %s, %s\n", report.trajectory.c_str(), report.trajectory_rows,
+              report.summary_json.c_str(), report.case_json.c_str());
+  std::fflush(stdout);
+  if (!args.has("--no-figures")) {
+    const std::array<std::string, 1> figure_args{settings.out_dir.string()};
+    const auto figures = sweep::run_figure_script("case_figures.py", figure_args);
+    if (!figures.made()) std::fprintf(stderr, "dualcap case: %s\n", figures.message.c_str());
+    if (figures.status == sweep::FigureRun::Status::failed) return 1;
+  }
+  return 0;
+}
+
+}  // namespace dualcap::cli

@@ -1,0 +1,15 @@
+// The in-process engine: scenario::run_direct on the physics libraries, with the trajectory rows
+// computed from the plant's state by the robot's own kinematics.
+#pragma once
+
+#include "dualcap/sweep/run_engine.hpp"
+
+namespace dualcap::sweep {
+
+class DirectEngine final : public RunEngine {
+ public:
+  [[nodiscard]] std::string_view name() const noexcept override { return "direct"; }
+  scenario::RunSummary run(const RunSpec& spec, RunObserver* observer = nullptr) override;
+};
+
+}  // namespace dualcap::sweep

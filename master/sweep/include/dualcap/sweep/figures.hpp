@@ -1,0 +1,32 @@
+// The figure scripts (master/figures/*.py, matplotlib) run after a case or a sweep. The
+// interpreter is $DUALCAP_PYTHON, else /usr/bin/python3 (Debian's, with python3-matplotlib: the
+// PATH python3 may be another one); the scripts are found in $DUALCAP_FIGURES_DIR, else in the
+// source tree this binary was built from.
+#pragma once
+
+#include <filesystem>
+#include <span>
+#include <string>
+
+namespace dualcap::sweep {
+
+struct FigureRun {
+  enum class Status {
+    made,
+    skipped,  // no interpreter, no matplotlib, no script: the CSV/JSON outputs stand alone
+    failed,   // the script ran and failed
+  };
+  Status status = Status::made;
+  std::string message;  // why not, in words (to print), or empty
+  [[nodiscard]] bool made() const noexcept { return status == Status::made; }
+};
+
+[[nodiscard]] std::filesystem::path figures_directory();
+[[nodiscard]] std::string python_interpreter();
+
+// Runs `python SCRIPT ARGS...` (no shell) and waits. A missing interpreter or script, or a script
+// that exits 3 (matplotlib missing: the scripts check), is `skipped`; any other exit status is
+// `failed`; the script's own output goes to this process's stdout/stderr.
+[[nodiscard]] FigureRun run_figure_script(const std::string& script, std::span<const std::string> arguments);
+
+}  // namespace dualcap::sweep

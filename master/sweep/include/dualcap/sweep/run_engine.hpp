@@ -1,0 +1,69 @@
+// What runs one parameter point: a RunEngine turns a RunSpec into a RunSummary, optionally
+// showing every communication point to an observer. Engines are pluggable: the in-process
+// libraries (DirectEngine) or the three FMUs through the master (an FMU engine). An engine
+// instance is used by one thread at a time; a sweep gives each worker its own.
+#pragma once
+
+#include <array>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "dualcap/controller/capture_sequence.hpp"
+#include "dualcap/plant/state.hpp"
+#include "dualcap/scenario/run_summary.hpp"
+#include "dualcap/sweep/run_spec.hpp"
+
+namespace dualcap::sweep {
+
+// Enough of one communication point to draw the robot and the target (trajectory.csv).
+struct TrajectoryRow {
+  double time = 0.0;
+  plant::PlantState state;  // base, joints, target: positions and rates
+  // Per arm: shoulder, elbow, wrist, tip-sphere centre.
+  std::array<std::array<Vec2, plant::kLinksPerArm + 1>, plant::kArms> joints{};
+  std::array<Vec2, 4> base_corners{};  // counter-clockwise from the rear left
+  std::array<bool, 2> in_contact{false, false};
+  std::array<double, 2> normal_force{0.0, 0.0};  // N
+  double base_distance = 0.0;                     // m, target disc to base (<= 0 touching)
+  controller::Phase phase = controller::Phase::approach;
+  std::array<int, 2> impacts{0, 0};
+};
+
+class RunObserver {
+ public:
+  virtual ~RunObserver() = default;
+  // Every communication point from t = 0 on, before the outcome rules see it. Must not allocate.
+  virtual void on_point(const scenario::RunSignals& signals, const TrajectoryRow& row) = 0;
+};
+
+class RunEngine {
+ public:
+  virtual ~RunEngine() = default;
+  [[nodiscard]] virtual std::string_view name() const noexcept = 0;
+  // Validates the spec (std::invalid_argument naming the field), runs it until its outcome is
+  // decided (or to the end time when !spec.options.stop_when_decided) and summarises it by the
+  // shared outcome rules. A run that fails throws std::runtime_error with the reason.
+  virtual scenario::RunSummary run(const RunSpec& spec, RunObserver* observer = nullptr) = 0;
+};
+
+enum class EngineKind {
+  direct,  // plant, contact and controller libraries coupled in-process (master/direct)
+  fmu,     // the three FMUs through the master's system (the path an external user takes)
+};
+
+[[nodiscard]] std::optional<EngineKind> parse_engine_kind(std::string_view text) noexcept;
+[[nodiscard]] std::string_view to_string(EngineKind kind) noexcept;
+
+struct EngineOptions {
+  std::string system_file;  // fmu: the capture system (.ssp or .ssd); empty: the build's own
+};
+
+// Makes one engine per call (one per sweep worker). Throws std::invalid_argument when the kind
+// cannot be made here (e.g. the FMU engine without its system).
+using EngineFactory = std::function<std::unique_ptr<RunEngine>()>;
+[[nodiscard]] EngineFactory engine_factory(EngineKind kind, const EngineOptions& options = {});
+
+}  // namespace dualcap::sweep

@@ -1,0 +1,59 @@
+// A sweep: every run of a design (or of one shard of it) on worker threads, each with its own
+// engine, each finished run appended to OUT/sweep.csv and flushed at once, so an interrupted
+// sweep loses only the runs in flight and --resume finishes it. At the end the table is
+// rewritten sorted by run id: any number of jobs gives the same file (but for wall_time).
+//
+// OUT/sweep.json describes the sweep (engine, design, --set values, shard, number of runs);
+// --resume refuses a directory whose sweep.json or sweep.csv header differ from this sweep's,
+// or whose rows do not have this design's values for their run id.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dualcap/sweep/design.hpp"
+#include "dualcap/sweep/progress.hpp"
+#include "dualcap/sweep/run_engine.hpp"
+#include "dualcap/sweep/shard.hpp"
+
+namespace dualcap::sweep {
+
+struct SweepSettings {
+  std::filesystem::path out_dir = "sweep";
+  RunSpec base;                          // every run starts from it (defaults + --set)
+  std::vector<std::string> assignments;  // the --set texts, for sweep.json
+  std::shared_ptr<const Design> design;
+  EngineFactory engine;                  // one engine per worker
+  std::string engine_name = "direct";
+  unsigned jobs = 0;                     // worker threads; 0: std::thread::hardware_concurrency()
+  bool resume = false;                   // skip the run ids already in OUT/sweep.csv
+  Shard shard;
+  std::optional<std::size_t> max_runs;   // run at most this many in this invocation, then stop
+  ProgressMode progress = ProgressMode::automatic;
+};
+
+struct SweepReport {
+  std::filesystem::path table;   // OUT/sweep.csv
+  std::size_t design_runs = 0;   // runs in the design
+  std::size_t shard_runs = 0;    // of which this shard selects
+  std::size_t already_done = 0;  // found in sweep.csv (--resume)
+  std::size_t ran = 0;           // in this invocation
+  std::size_t failed = 0;        // of those
+  bool complete = false;         // every run of the shard is in sweep.csv
+  unsigned jobs = 0;
+  double wall_seconds = 0.0;
+};
+
+// std::invalid_argument for bad settings or a directory that does not belong to this sweep;
+// std::runtime_error for I/O errors and for an engine that cannot be made. A run that fails is
+// not an error: it is recorded as failed and the sweep carries on.
+[[nodiscard]] SweepReport run_sweep(const SweepSettings& settings);
+
+// sweep.json's content for these settings.
+[[nodiscard]] std::string sweep_manifest(const SweepSettings& settings);
+
+}  // namespace dualcap::sweep

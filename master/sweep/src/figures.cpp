@@ -1,0 +1,57 @@
+#include "dualcap/sweep/figures.hpp"
+
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <vector>
+
+extern char** environ;
+
+namespace dualcap::sweep {
+
+std::filesystem::path figures_directory() {
+  if (const char* dir = std::getenv("DUALCAP_FIGURES_DIR"); dir != nullptr && *dir != '\0') return dir;
+  return DUALCAP_FIGURES_SOURCE_DIR;
+}
+
+std::string python_interpreter() {
+  if (const char* python = std::getenv("DUALCAP_PYTHON"); python != nullptr && *python != '\0') return python;
+  return "/usr/bin/python3";
+}
+
+FigureRun run_figure_script(const std::string& script, std::span<const std::string> arguments) {
+  const std::string python = python_interpreter();
+  const std::filesystem::path path = figures_directory() / script;
+  if (access(python.c_str(), X_OK) != 0) {
+    return {FigureRun::Status::skipped, "figures skipped: no Python interpreter at " + python +
+                       " (install python3 and python3-matplotlib, or set DUALCAP_PYTHON)"};
+  }
+  if (!std::filesystem::exists(path)) {
+    return {FigureRun::Status::skipped, "figures skipped: " + path.string() + " not found (set DUALCAP_FIGURES_DIR)"};
+  }
+  std::vector<std::string> words{python, path.string()};
+  words.insert(words.end(), arguments.begin(), arguments.end());
+  std::vector<char*> argv;
+  for (std::string& w : words) argv.push_back(w.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  if (const int error = posix_spawn(&pid, python.c_str(), nullptr, nullptr, argv.data(), environ); error != 0) {
+    return {FigureRun::Status::skipped, "figures skipped: cannot start " + python + ": " + std::strerror(error)};
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) return {FigureRun::Status::failed, "figures: waiting for " + script + " failed: " + std::strerror(errno)};
+  }
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return {FigureRun::Status::made, {}};
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 3) {
+    return {FigureRun::Status::skipped, "figures skipped: " + python + " has no matplotlib (install the Debian package python3-matplotlib)"};
+  }
+  return {FigureRun::Status::failed, "figures failed: " + script + " exited with status " +
+                     std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status))};
+}
+
+}  // namespace dualcap::sweep

@@ -1,0 +1,115 @@
+#include "dualcap/sweep/merge.hpp"
+
+#include <fstream>
+#include <map>
+#include <regex>
+#include <stdexcept>
+
+#include "dualcap/sweep/sweep_table.hpp"
+#include "text.hpp"
+
+namespace dualcap::sweep {
+namespace {
+
+struct Manifest {
+  std::filesystem::path file;
+  std::string without_shard;  // the text with the shard line blanked, to compare sweeps
+  std::size_t total_runs = 0;
+};
+
+const std::regex& shard_line() {
+  static const std::regex pattern(R"re("shard": "[0-9]+/[0-9]+")re");
+  return pattern;
+}
+
+std::optional<Manifest> read_manifest(const std::filesystem::path& table) {
+  const std::filesystem::path file = table.parent_path() / "sweep.json";
+  if (!std::filesystem::exists(file)) return std::nullopt;
+  Manifest m;
+  m.file = file;
+  const std::string content = text::read_file(file);
+  m.without_shard = std::regex_replace(content, shard_line(), "\"shard\": \"1/1\"");
+  std::smatch match;
+  static const std::regex total(R"re("total_runs": ([0-9]+))re");
+  if (!std::regex_search(content, match, total)) throw std::invalid_argument(file.string() + ": no total_runs");
+  m.total_runs = std::stoull(match[1].str());
+  return m;
+}
+
+}  // namespace
+
+MergeReport merge_tables(const std::filesystem::path& out, std::span<const std::filesystem::path> shards,
+                         std::optional<std::size_t> expected_runs) {
+  if (shards.empty()) throw std::invalid_argument("merge: no shard tables");
+  MergeReport report;
+  std::string header;
+  std::vector<SweepRow> rows;
+  std::map<std::size_t, std::size_t> owner;  // run id -> shard index
+  std::optional<Manifest> first_manifest;
+  std::size_t without_manifest = 0;
+  for (std::size_t f = 0; f < shards.size(); ++f) {
+    const std::filesystem::path& file = shards[f];
+    SweepTable table = read_sweep_table(file);
+    if (table.dropped_partial_line) {
+      throw std::invalid_argument(file.string() + ": ends inside a row (an interrupted shard): resume it first");
+    }
+    if (f == 0) {
+      header = table.header;
+    } else if (table.header != header) {
+      throw std::invalid_argument(file.string() + ": its columns differ from " + shards[0].string() + "'s");
+    }
+    if (const auto m = read_manifest(file)) {
+      if (!first_manifest) {
+        first_manifest = m;
+      } else if (m->without_shard != first_manifest->without_shard) {
+        throw std::invalid_argument(m->file.string() + " and " + first_manifest->file.string() + " describe different sweeps");
+      }
+    } else {
+      ++without_manifest;
+    }
+    for (SweepRow& row : table.rows) {
+      const auto [it, inserted] = owner.emplace(row.id, f);
+      if (!inserted) {
+        throw std::invalid_argument("run id " + std::to_string(row.id) + " is in both " + shards[it->second].string() + " and " +
+                                    file.string());
+      }
+      rows.push_back(std::move(row));
+    }
+  }
+
+  if (expected_runs) {
+    report.expected_runs = *expected_runs;
+  } else if (first_manifest) {
+    report.expected_runs = first_manifest->total_runs;
+    if (without_manifest > 0) report.notes.push_back(std::to_string(without_manifest) + " shard(s) without a sweep.json beside them");
+  } else {
+    report.expected_runs = owner.empty() ? 0 : owner.rbegin()->first + 1;
+    report.notes.push_back("no sweep.json beside the shards and no --expect: ids checked up to the largest found only");
+  }
+  if (!owner.empty() && owner.rbegin()->first >= report.expected_runs) {
+    throw std::invalid_argument("run id " + std::to_string(owner.rbegin()->first) + " is beyond the sweep's " +
+                                std::to_string(report.expected_runs) + " runs");
+  }
+  if (owner.size() != report.expected_runs) {
+    std::string missing;
+    std::size_t count = 0;
+    for (std::size_t id = 0; id < report.expected_runs; ++id) {
+      if (owner.contains(id)) continue;
+      if (++count <= 10) missing += (missing.empty() ? "" : ", ") + std::to_string(id);
+    }
+    if (count > 10) missing += ", ...";
+    throw std::invalid_argument(std::to_string(count) + " of " + std::to_string(report.expected_runs) +
+                                " runs missing from the shards: " + missing);
+  }
+
+  if (!out.parent_path().empty()) std::filesystem::create_directories(out.parent_path());
+  report.rows = rows.size();
+  write_sorted_table(out, header, std::move(rows));
+  if (first_manifest) {
+    const std::filesystem::path manifest = out.parent_path() / "sweep.json";
+    std::ofstream(manifest, std::ios::binary | std::ios::trunc) << first_manifest->without_shard;
+  }
+  return report;
+}
+
+}  // namespace dualcap::sweep

@@ -1,0 +1,130 @@
+#include "dualcap/sweep/monte_carlo.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "text.hpp"
+
+namespace dualcap::sweep {
+namespace {
+
+[[noreturn]] void fail(std::string_view source, int line, const std::string& reason) {
+  throw std::invalid_argument(std::string(source) + ":" + std::to_string(line) + ": " + reason);
+}
+
+const char* kind_name(DistributionKind kind) {
+  switch (kind) {
+    case DistributionKind::uniform: return "uniform";
+    case DistributionKind::normal: return "normal";
+    case DistributionKind::lognormal: return "lognormal";
+  }
+  return "?";
+}
+
+}  // namespace
+
+std::uint64_t splitmix64(std::uint64_t x) noexcept {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+
+double standard_normal(std::mt19937_64& rng) {
+  const double u1 = 1.0 - uniform01(rng);  // (0, 1]: the logarithm stays finite
+  const double u2 = uniform01(rng);
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+}
+
+double Distribution::draw(std::mt19937_64& rng) const {
+  switch (kind) {
+    case DistributionKind::uniform: return a + (b - a) * uniform01(rng);
+    case DistributionKind::normal: return a + b * standard_normal(rng);
+    case DistributionKind::lognormal: return std::exp(a + b * standard_normal(rng));
+  }
+  return 0.0;
+}
+
+std::vector<Distribution> parse_distributions(std::string_view content, std::string_view source) {
+  std::vector<Distribution> result;
+  int line_number = 0;
+  for (std::string_view line : text::lines(content)) {
+    ++line_number;
+    line = text::trim(line.substr(0, line.find('#')));
+    if (line.empty()) continue;
+    const auto equals = line.find('=');
+    if (equals == std::string_view::npos) fail(source, line_number, "expected NAME = KIND A B, got \"" + std::string(line) + "\"");
+    Distribution d;
+    d.line = line_number;
+    try {
+      d.parameter = &parameter_table().at(text::trim(line.substr(0, equals)));
+    } catch (const std::invalid_argument& e) {
+      fail(source, line_number, e.what());
+    }
+    const Parameter& p = *d.parameter;
+    if (p.kind != ValueKind::real) fail(source, line_number, p.name + " is not a real parameter: it cannot be drawn");
+    for (const Distribution& other : result) {
+      if (other.parameter == d.parameter) fail(source, line_number, p.name + " already given on line " + std::to_string(other.line));
+    }
+    std::vector<std::string_view> words;
+    for (std::string_view w : text::split(text::trim(line.substr(equals + 1)), ' ')) {
+      if (!w.empty()) words.push_back(w);
+    }
+    if (words.empty()) fail(source, line_number, "no distribution for " + p.name);
+    if (words[0] == "uniform") {
+      d.kind = DistributionKind::uniform;
+    } else if (words[0] == "normal") {
+      d.kind = DistributionKind::normal;
+    } else if (words[0] == "lognormal") {
+      d.kind = DistributionKind::lognormal;
+    } else {
+      fail(source, line_number, "unknown distribution \"" + std::string(words[0]) + "\" (uniform, normal or lognormal)");
+    }
+    if (words.size() != 3) fail(source, line_number, std::string(words[0]) + " takes two numbers, got " + std::to_string(words.size() - 1));
+    try {
+      d.a = parse_value(p, words[1]);
+      d.b = parse_value(p, words[2]);
+    } catch (const std::invalid_argument& e) {
+      fail(source, line_number, e.what());
+    }
+    if (d.kind == DistributionKind::uniform && d.a > d.b) {
+      fail(source, line_number, "uniform needs low <= high, got " + text::number(d.a) + " > " + text::number(d.b));
+    }
+    if (d.kind != DistributionKind::uniform && d.b < 0.0) {
+      fail(source, line_number, std::string(words[0]) + " needs sigma >= 0, got " + text::number(d.b));
+    }
+    result.push_back(d);
+  }
+  if (result.empty()) throw std::invalid_argument(std::string(source) + ": no NAME = KIND A B line");
+  return result;
+}
+
+std::vector<Distribution> read_distribution_file(const std::filesystem::path& file) {
+  return parse_distributions(text::read_file(file), file.string());
+}
+
+MonteCarloDesign::MonteCarloDesign(std::vector<Distribution> distributions, std::size_t runs, std::uint64_t seed)
+    : distributions_(std::move(distributions)), runs_(runs), seed_(seed) {
+  if (distributions_.empty()) throw std::invalid_argument("Monte Carlo: no distributions");
+  if (runs_ == 0) throw std::invalid_argument("--monte-carlo: the number of runs must be > 0");
+  for (const Distribution& d : distributions_) parameters_.push_back(d.parameter);
+}
+
+void MonteCarloDesign::values(std::size_t id, std::span<double> out) const {
+  if (id >= runs_) throw std::out_of_range("run id " + std::to_string(id) + " of " + std::to_string(runs_) + " Monte Carlo runs");
+  std::mt19937_64 rng(splitmix64(seed_ ^ splitmix64(static_cast<std::uint64_t>(id))));
+  for (std::size_t i = 0; i < distributions_.size(); ++i) out[i] = distributions_[i].draw(rng);
+}
+
+std::string MonteCarloDesign::description() const {
+  std::string text = "monte-carlo; runs = " + std::to_string(runs_) + "; seed = " + std::to_string(seed_);
+  for (const Distribution& d : distributions_) {
+    text += "; " + d.parameter->name + " = " + kind_name(d.kind) + " " + text::number(d.a) + " " + text::number(d.b);
+  }
+  return text;
+}
+
+}  // namespace dualcap::sweep

@@ -1,0 +1,113 @@
+#include "dualcap/sweep/sweep_table.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cstdio>
+#include <stdexcept>
+#include <system_error>
+
+#include "text.hpp"
+
+namespace dualcap::sweep {
+
+std::string sweep_header(std::span<const Parameter* const> parameters) {
+  std::string header = "run_id";
+  for (const Parameter* p : parameters) {
+    header += ',';
+    header += p->name;
+  }
+  header +=
+      ",outcome,reason,capture_time,decided_time,end_time,impacts1,impacts2,final_target_omega,"
+      "final_base_omega,max_normal_force,status,error,wall_time";
+  return header;
+}
+
+std::string format_row(const RunRecord& r) {
+  std::string line = std::to_string(r.id);
+  // Appended field by field (GCC 12 warns falsely on "," + std::string at -O2: PR 105329).
+  const auto field = [&line](std::string_view text) {
+    line += ',';
+    line += text;
+  };
+  for (double v : r.values) field(text::number(v));
+  if (r.summary) {
+    const scenario::RunSummary& s = *r.summary;
+    const bool captured = s.verdict.outcome == scenario::Outcome::capture;
+    field(scenario::to_string(s.verdict.outcome));
+    field(text::csv_quoted(s.verdict.reason));
+    field(captured ? text::number(s.verdict.time) : std::string());
+    field(text::number(s.verdict.time));
+    field(text::number(s.end_time));
+    field(std::to_string(s.impacts[0]));
+    field(std::to_string(s.impacts[1]));
+    field(text::number(s.final_target_spin));
+    field(text::number(s.final_base_spin));
+    field(text::number(s.max_normal_force));
+    field("ok");
+    field("\"\"");
+  } else {
+    field("");                    // outcome
+    field("\"\"");                // reason
+    for (int i = 0; i < 8; ++i) field("");  // capture_time .. max_normal_force
+    field("failed");
+    field(text::csv_quoted(r.error));
+  }
+  char wall[32];
+  std::snprintf(wall, sizeof wall, "%.4f", r.wall_seconds);
+  field(wall);
+  return line;
+}
+
+SweepTable read_sweep_table(const std::filesystem::path& file) {
+  const std::string content = text::read_file(file);
+  SweepTable table;
+  const auto lines = text::lines(content);
+  if (lines.empty()) throw std::runtime_error(file.string() + ": empty, no header");
+  if (content.back() != '\n') {
+    if (lines.size() == 1) throw std::runtime_error(file.string() + ": the header line is incomplete");
+    table.dropped_partial_line = true;
+  }
+  const std::size_t complete = lines.size() - (table.dropped_partial_line ? 1 : 0);
+  table.header = std::string(lines[0]);
+  const std::size_t columns = text::csv_fields(table.header).size();
+  for (std::size_t i = 1; i < complete; ++i) {
+    const std::string_view line = lines[i];
+    if (line.empty()) continue;
+    const auto where = [&] { return file.string() + ":" + std::to_string(i + 1) + ": "; };
+    const auto fields = text::csv_fields(line);
+    if (fields.size() != columns) {
+      throw std::runtime_error(where() + std::to_string(fields.size()) + " fields, the header has " + std::to_string(columns));
+    }
+    SweepRow row;
+    const std::string& id = fields[0];
+    const auto [ptr, error] = std::from_chars(id.data(), id.data() + id.size(), row.id);
+    if (id.empty() || error != std::errc() || ptr != id.data() + id.size()) {
+      throw std::runtime_error(where() + "run id \"" + id + "\" is not a number");
+    }
+    row.line = std::string(line);
+    table.rows.push_back(std::move(row));
+  }
+  return table;
+}
+
+void write_sorted_table(const std::filesystem::path& file, const std::string& header, std::vector<SweepRow> rows) {
+  std::stable_sort(rows.begin(), rows.end(), [](const SweepRow& a, const SweepRow& b) { return a.id < b.id; });
+  const std::filesystem::path temporary = file.string() + ".sorting";
+  {
+    std::FILE* out = std::fopen(temporary.c_str(), "w");
+    if (out == nullptr) throw std::runtime_error("cannot create " + temporary.string() + ": " + std::generic_category().message(errno));
+    std::fputs(header.c_str(), out);
+    std::fputc('\n', out);
+    for (const SweepRow& row : rows) {
+      std::fwrite(row.line.data(), 1, row.line.size(), out);
+      std::fputc('\n', out);
+    }
+    const bool failed = std::fflush(out) != 0 || std::ferror(out) != 0;
+    std::fclose(out);
+    if (failed) throw std::runtime_error("cannot write " + temporary.string() + ": " + std::generic_category().message(errno));
+  }
+  std::filesystem::rename(temporary, file);  // atomic: a reader sees the old or the new table
+}
+
+}  // namespace dualcap::sweep

@@ -1,0 +1,114 @@
+#include "dualcap/sweep/trajectory_csv.hpp"
+
+#include <array>
+#include <cerrno>
+#include <charconv>
+#include <stdexcept>
+#include <system_error>
+
+namespace dualcap::sweep {
+namespace {
+
+namespace ix = plant::index;
+
+constexpr std::array<const char*, 12> kPositions{
+    "base.x", "base.y", "base.theta", "arm1.q1", "arm1.q2", "arm1.q3",
+    "arm2.q1", "arm2.q2", "arm2.q3", "target.x", "target.y", "target.theta"};
+constexpr std::array<const char*, 12> kRates{
+    "base.vx", "base.vy", "base.omega", "arm1.qd1", "arm1.qd2", "arm1.qd3",
+    "arm2.qd1", "arm2.qd2", "arm2.qd3", "target.vx", "target.vy", "target.omega"};
+constexpr const char* kJoints[2][4][2]{
+    {{"arm1.shoulder.x", "arm1.shoulder.y"}, {"arm1.elbow.x", "arm1.elbow.y"},
+     {"arm1.wrist.x", "arm1.wrist.y"}, {"arm1.tip.x", "arm1.tip.y"}},
+    {{"arm2.shoulder.x", "arm2.shoulder.y"}, {"arm2.elbow.x", "arm2.elbow.y"},
+     {"arm2.wrist.x", "arm2.wrist.y"}, {"arm2.tip.x", "arm2.tip.y"}}};
+constexpr const char* kCorners[4][2]{{"base.corner1.x", "base.corner1.y"}, {"base.corner2.x", "base.corner2.y"},
+                                     {"base.corner3.x", "base.corner3.y"}, {"base.corner4.x", "base.corner4.y"}};
+
+// The single list of columns: the header and every row are both written through it.
+template <class Visit>
+void for_each_column(const TrajectoryRow& row, Visit&& visit) {
+  visit("time", row.time);
+  static_assert(kPositions.size() == plant::kPlantDof);
+  for (int i = 0; i < plant::kPlantDof; ++i) visit(kPositions[i], row.state.q[i]);
+  for (int i = 0; i < plant::kPlantDof; ++i) visit(kRates[i], row.state.qdot[i]);
+  for (int k = 0; k < plant::kArms; ++k) {
+    for (int p = 0; p < plant::kLinksPerArm + 1; ++p) {
+      visit(kJoints[k][p][0], row.joints[k][p].x());
+      visit(kJoints[k][p][1], row.joints[k][p].y());
+    }
+  }
+  for (int c = 0; c < 4; ++c) {
+    visit(kCorners[c][0], row.base_corners[c].x());
+    visit(kCorners[c][1], row.base_corners[c].y());
+  }
+  visit("contact1", row.in_contact[0] ? 1.0 : 0.0);
+  visit("contact2", row.in_contact[1] ? 1.0 : 0.0);
+  visit("normal_force1", row.normal_force[0]);
+  visit("normal_force2", row.normal_force[1]);
+  visit("base_distance", row.base_distance);
+  visit("phase", static_cast<double>(static_cast<int>(row.phase)));
+  visit("impacts1", static_cast<double>(row.impacts[0]));
+  visit("impacts2", static_cast<double>(row.impacts[1]));
+}
+
+}  // namespace
+
+std::vector<std::string> trajectory_columns() {
+  std::vector<std::string> names;
+  for_each_column(TrajectoryRow{}, [&](const char* name, double) { names.emplace_back(name); });
+  return names;
+}
+
+TrajectoryCsv::TrajectoryCsv(const std::filesystem::path& file, double output_interval)
+    : label_(file.string()), interval_(output_interval) {
+  if (!(output_interval >= 0.0)) {
+    throw std::invalid_argument("output interval must be >= 0 (got " + std::to_string(output_interval) + ")");
+  }
+  file_.reset(std::fopen(file.c_str(), "w"));
+  if (!file_) throw std::runtime_error("cannot create " + label_ + ": " + std::generic_category().message(errno));
+  bool first = true;
+  for_each_column(TrajectoryRow{}, [&](const char* name, double) {
+    std::fprintf(file_.get(), first ? "\"%s\"" : ",\"%s\"", name);
+    first = false;
+  });
+  std::fputc('\n', file_.get());
+}
+
+void TrajectoryCsv::write(const TrajectoryRow& row) {
+  std::FILE* out = file_.get();
+  bool first = true;
+  for_each_column(row, [&](const char*, double value) {
+    std::array<char, 33> buffer{};
+    char* begin = buffer.data();
+    if (!first) *begin++ = ',';
+    first = false;
+    const auto r = std::to_chars(begin, buffer.data() + buffer.size(), value, std::chars_format::general, 17);
+    std::fwrite(buffer.data(), 1, static_cast<std::size_t>(r.ptr - buffer.data()), out);
+  });
+  std::fputc('\n', out);
+  ++rows_;
+}
+
+void TrajectoryCsv::on_point(const scenario::RunSignals&, const TrajectoryRow& row) {
+  // Half a microsecond of slack: points lie on an integer tick grid, the interval may not.
+  if (rows_ == 0 || row.time >= next_time_ - 5e-7) {
+    write(row);
+    next_time_ = rows_ == 1 ? row.time + interval_ : next_time_ + interval_;
+    last_written_ = true;
+  } else {
+    last_ = row;
+    last_written_ = false;
+  }
+}
+
+void TrajectoryCsv::finish() {
+  if (!file_) return;
+  if (!last_written_) write(last_);
+  last_written_ = true;
+  if (std::fflush(file_.get()) != 0 || std::ferror(file_.get()) != 0) {
+    throw std::runtime_error("cannot write " + label_ + ": " + std::generic_category().message(errno));
+  }
+}
+
+}  // namespace dualcap::sweep

@@ -1,0 +1,13 @@
+# Cases, sweeps, shards and figures (issue 5). test_sweep runs the library in-process;
+# test_sweep_cli runs the dualcap executable as a user does (and the figure scripts).
+dualcap_add_test(test_sweep
+  SOURCES test_parameter_table.cpp test_grid.cpp test_shard.cpp test_monte_carlo.cpp
+          test_trajectory.cpp test_sweep_runner.cpp test_merge.cpp test_fmu_engine.cpp support.cpp
+  LIBS dualcap::sweep)
+
+dualcap_add_test(test_sweep_cli SOURCES test_cli.cpp support.cpp LIBS dualcap::sweep)
+add_dependencies(test_sweep_cli dualcap)
+target_compile_definitions(test_sweep_cli PRIVATE DUALCAP_EXE="$<TARGET_FILE:dualcap>")
+
+# Its own binary: it replaces the global operator new to count allocations.
+dualcap_add_test(test_sweep_allocation SOURCES test_allocation.cpp support.cpp LIBS dualcap::sweep)

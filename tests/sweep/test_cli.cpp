@@ -1,0 +1,151 @@
+// `dualcap case`, `dualcap sweep` and `dualcap merge` run as a user runs them: the files they
+// write, their figures (through /usr/bin/python3 and matplotlib), their refusals.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "dualcap/scenario/direct_run.hpp"
+#include "support.hpp"
+
+using namespace dualcap;
+using namespace dualcap::sweep;
+using support::ScratchDir;
+
+namespace {
+
+support::ProcessResult run_dualcap(const std::vector<std::string>& arguments, const std::filesystem::path& cwd,
+                               const std::map<std::string, std::string>& environment = {}) {
+  return support::run_process(DUALCAP_EXE, arguments, cwd, environment);
+}
+
+bool starts_with_bytes(const std::filesystem::path& file, const std::string& magic) {
+  return std::filesystem::exists(file) && support::read_text(file).compare(0, magic.size(), magic) == 0;
+}
+
+const std::string kPng("\x89PNG\r\n\x1a\n", 8);
+
+// The text after "key": up to the end of its line, without a trailing comma.
+std::string json_field(const std::string& json, const std::string& key) {
+  const auto at = json.find("\"" + key + "\": ");
+  if (at == std::string::npos) return "(missing)";
+  const auto begin = at + key.size() + 4;
+  std::string value = json.substr(begin, json.find('\n', begin) - begin);
+  if (!value.empty() && value.back() == ',') value.pop_back();
+  return value;
+}
+
+}  // namespace
+
+TEST(CaseCommand, WritesTrajectorySummaryAndFigures) {
+  ScratchDir dir("case");
+  const auto r = run_dualcap({"case", "3", "--out", "c3"}, dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // The outcome (through the FMUs, the default engine) is the one the in-process path gives for
+  // Case 3, computed here independently of the command; the angular velocities to round-off.
+  const scenario::RunSummary expected =
+      scenario::run_direct(direct::Scenario::paper(65.0, 7.0, 0.25), scenario::RunOptions{});
+  const std::string summary = support::read_text(dir / "c3/summary.json");
+  const std::string reference = scenario::to_json(expected);
+  for (const char* exact : {"outcome", "reason", "decided_time", "capture_time", "end_time", "impacts"}) {
+    EXPECT_EQ(json_field(summary, exact), json_field(reference, exact)) << exact;
+  }
+  for (const char* close : {"final_target_angular_velocity", "final_base_angular_velocity", "max_normal_force"}) {
+    EXPECT_NEAR(std::stod(json_field(summary, close)), std::stod(json_field(reference, close)), 1e-9) << close;
+  }
+  EXPECT_EQ(json_field(support::read_text(dir / "c3/case.json"), "engine"), "\"fmu\"");
+  EXPECT_NE(r.out.find(std::string(scenario::to_string(expected.verdict.outcome)) + " at t = "), std::string::npos) << r.out;
+  const auto rows = support::lines_of(support::read_text(dir / "c3/trajectory.csv"));
+  ASSERT_GT(rows.size(), 2u);
+  EXPECT_EQ(rows[0].substr(0, 16), "\"time\",\"base.x\",");
+  EXPECT_NE(support::read_text(dir / "c3/case.json").find("\"control.speed_ratio\": 7,"), std::string::npos);
+  if (!support::python_has_matplotlib()) GTEST_SKIP() << "/usr/bin/python3 has no matplotlib (python3-matplotlib)";
+  EXPECT_TRUE(starts_with_bytes(dir / "c3/snapshots.png", kPng)) << r.err;
+  EXPECT_TRUE(starts_with_bytes(dir / "c3/angular_velocity.png", kPng)) << r.err;
+  EXPECT_TRUE(starts_with_bytes(dir / "c3/animation.gif", "GIF89a")) << r.err;
+}
+
+TEST(CaseCommand, SetChangesTheRunAndBadNamesAreRefusedWithTheList) {
+  ScratchDir dir("case");
+  const auto r = run_dualcap({"case", "3", "--no-figures", "--set", "control.approach_speed=0.1", "--set", "end_time=0.3"},
+                         dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // V_h = 0.1 m/s closes the 0.0452 m gap at 0.45 s: no capture by 0.3 s.
+  EXPECT_NE(support::read_text(dir / "case3/summary.json").find("\"outcome\": \"escape\""), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(dir / "case3/snapshots.png"));
+
+  const auto unknown = run_dualcap({"case", "3", "--set", "contact.stifness=1"}, dir.path());
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_NE(unknown.err.find("unknown parameter \"contact.stifness\" (known: control.tracking_angle,"), std::string::npos)
+      << unknown.err;
+  const auto bad_value = run_dualcap({"case", "1", "--set", "contact.friction=lots"}, dir.path());
+  EXPECT_EQ(bad_value.exit_code, 2);
+  EXPECT_EQ(bad_value.err, "dualcap case: error: contact.friction: \"lots\" is not a number\n");
+  EXPECT_EQ(run_dualcap({"case", "4"}, dir.path()).exit_code, 2);
+  EXPECT_EQ(run_dualcap({"case"}, dir.path()).exit_code, 2);
+  const auto list = run_dualcap({"case", "--list-parameters"}, dir.path());
+  EXPECT_EQ(list.exit_code, 0);
+  EXPECT_NE(list.out.find("control.tracking_angle           deg        real     65"), std::string::npos) << list.out;
+}
+
+TEST(CaseCommand, WithoutPythonItSaysSoAndKeepsTheData) {
+  ScratchDir dir("case");
+  const auto r = run_dualcap({"case", "2", "--set", "end_time=0.2"}, dir.path(), {{"DUALCAP_PYTHON", "/nonexistent/python3"}});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("figures skipped: no Python interpreter at /nonexistent/python3"), std::string::npos) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "case2/trajectory.csv"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "case2/summary.json"));
+}
+
+TEST(SweepCommand, SweepsAGridShardsItAndMergesTheShards) {
+  ScratchDir dir("sweep-cli");
+  support::write_text(dir / "small.grid", support::kSmallGrid);
+  const auto full = run_dualcap({"sweep", "--grid", "small.grid", "--set", "end_time=0.3", "--jobs", "2", "--out", "full"},
+                            dir.path());
+  ASSERT_EQ(full.exit_code, 0) << full.err;
+  EXPECT_NE(full.out.find("sweep: 8 of 8 runs in this invocation (0 failed)"), std::string::npos) << full.out;
+  EXPECT_NE(full.err.find("sweep: done, 8 runs"), std::string::npos) << full.err;  // not a TTY: plain lines
+  for (const char* shard : {"1/2", "2/2"}) {
+    const std::string out = std::string("shard") + shard[0];
+    const auto r = run_dualcap({"sweep", "--grid", "small.grid", "--set", "end_time=0.3", "--shard", shard, "--out", out,
+                            "--progress", "none"},
+                           dir.path());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(r.err.find("ETA") == std::string::npos && r.err.find("sweep: done") == std::string::npos) << r.err;
+  }
+  const auto merged = run_dualcap({"merge", "merged/sweep.csv", "shard1/sweep.csv", "shard2/sweep.csv"}, dir.path());
+  ASSERT_EQ(merged.exit_code, 0) << merged.err;
+  EXPECT_EQ(support::without_wall_time(support::read_text(dir / "merged/sweep.csv")),
+            support::without_wall_time(support::read_text(dir / "full/sweep.csv")));
+  const auto missing = run_dualcap({"merge", "m.csv", "shard1/sweep.csv"}, dir.path());
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("4 of 8 runs missing from the shards: 1, 3, 5, 7"), std::string::npos) << missing.err;
+  const auto again = run_dualcap({"sweep", "--grid", "small.grid", "--set", "end_time=0.3", "--out", "full"}, dir.path());
+  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_NE(again.err.find("exists: --resume finishes that sweep"), std::string::npos) << again.err;
+
+  if (!support::python_has_matplotlib()) GTEST_SKIP() << "/usr/bin/python3 has no matplotlib (python3-matplotlib)";
+  for (const char* d : {"full", "merged"}) {
+    EXPECT_TRUE(starts_with_bytes(dir / d / "outcome_maps.png", kPng)) << d;
+    EXPECT_TRUE(starts_with_bytes(dir / d / "outcome_map_V0.25.png", kPng)) << d;
+    const std::string counts = support::read_text(dir / d / "outcome_counts.md");
+    EXPECT_NE(counts.find("| 0.25 | 4 | 0 | 0 | 0 | 4 |"), std::string::npos) << counts;
+    EXPECT_NE(counts.find("| 0.1 | 0 | 0 | 4 | 0 | 4 |"), std::string::npos) << counts;
+  }
+}
+
+TEST(SweepCommand, RefusesBadOptions) {
+  ScratchDir dir("sweep-cli");
+  EXPECT_EQ(run_dualcap({"sweep", "--shard", "3/2"}, dir.path()).exit_code, 2);
+  EXPECT_EQ(run_dualcap({"sweep", "--jobs", "0"}, dir.path()).exit_code, 2);
+  EXPECT_EQ(run_dualcap({"sweep", "--monte-carlo", "5"}, dir.path()).exit_code, 2);
+  EXPECT_EQ(run_dualcap({"sweep", "--engine", "warp"}, dir.path()).exit_code, 2);
+  const auto varied = run_dualcap({"sweep", "--set", "control.speed_ratio=3"}, dir.path());
+  EXPECT_EQ(varied.exit_code, 2);
+  EXPECT_NE(varied.err.find("--set control.speed_ratio: the sweep varies it"), std::string::npos) << varied.err;
+  support::write_text(dir / "bad.grid", "control.speed_ratio = 1, 2\nfriction = 0.1\n");
+  const auto r = run_dualcap({"sweep", "--grid", "bad.grid"}, dir.path());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("bad.grid:2: unknown parameter \"friction\""), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "sweep"));
+}

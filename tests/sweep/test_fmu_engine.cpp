@@ -1,0 +1,100 @@
+// The FMU engine (three FMUs through the master's system) against the in-process engine: the
+// same points, the same outcomes, the same trajectories to round-off; what the FMUs cannot do
+// is refused rather than silently ignored.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+#include "dualcap/sweep/direct_engine.hpp"
+#include "dualcap/sweep/fmu_engine.hpp"
+#include "support.hpp"
+
+using namespace dualcap;
+using namespace dualcap::sweep;
+
+namespace {
+
+class Record final : public RunObserver {
+ public:
+  void on_point(const scenario::RunSignals& s, const TrajectoryRow& r) override {
+    signals.push_back(s);
+    rows.push_back(r);
+  }
+  std::vector<scenario::RunSignals> signals;
+  std::vector<TrajectoryRow> rows;
+};
+
+}  // namespace
+
+TEST(FmuEngine, AgreesWithTheInProcessEngineThroughTheImpacts) {
+  RunSpec spec = RunSpec::paper_case(*scenario::paper_case(3));
+  spec.options.stop_when_decided = false;
+  spec.options.rules.end_time = 1.0;  // the first impacts and their aftermath
+  Record fmu_points, direct_points;
+  FmuEngine fmu(default_capture_system());
+  DirectEngine direct;
+  const auto a = fmu.run(spec, &fmu_points);
+  const auto b = direct.run(spec, &direct_points);
+  EXPECT_EQ(a.verdict.outcome, b.verdict.outcome);
+  EXPECT_EQ(a.verdict.reason, b.verdict.reason);
+  EXPECT_EQ(a.steps, b.steps);
+  EXPECT_EQ(a.impacts, b.impacts);
+  EXPECT_NEAR(a.final_target_spin, b.final_target_spin, 1e-9);
+  EXPECT_NEAR(a.final_base_spin, b.final_base_spin, 1e-9);
+  EXPECT_NEAR(a.max_normal_force, b.max_normal_force, 1e-9);
+  ASSERT_EQ(fmu_points.rows.size(), direct_points.rows.size());
+  double worst = 0.0;
+  for (std::size_t i = 0; i < fmu_points.rows.size(); ++i) {
+    const auto& x = fmu_points.rows[i];
+    const auto& y = direct_points.rows[i];
+    ASSERT_EQ(x.time, y.time);
+    EXPECT_EQ(x.in_contact, y.in_contact) << "t = " << x.time;
+    EXPECT_EQ(x.phase, y.phase) << "t = " << x.time;
+    worst = std::max({worst, (x.state.q - y.state.q).cwiseAbs().maxCoeff(), (x.state.qdot - y.state.qdot).cwiseAbs().maxCoeff(),
+                      std::abs(x.normal_force[0] - y.normal_force[0]), std::abs(x.normal_force[1] - y.normal_force[1]),
+                      (x.joints[0][3] - y.joints[0][3]).norm()});
+  }
+  EXPECT_LT(worst, 1e-9);
+  // The run went through contact: the comparison covers the impacts.
+  EXPECT_GE(a.impacts[0] + a.impacts[1], 2);
+}
+
+TEST(FmuEngine, ASweepGivesTheInProcessOutcomes) {
+  support::ScratchDir dir("fmu-sweep");
+  SweepSettings fmu = support::small_sweep(dir / "fmu", 2);
+  fmu.engine = engine_factory(EngineKind::fmu);
+  fmu.engine_name = "fmu";
+  const auto a = support::lines_of(support::read_text(run_sweep(fmu).table));
+  const auto b = support::lines_of(support::read_text(run_sweep(support::small_sweep(dir / "direct", 2)).table));
+  ASSERT_EQ(a.size(), b.size());
+  const auto header = support::csv_fields(a[0]);
+  for (std::size_t i = 1; i < a.size(); ++i) {
+    const auto x = support::csv_fields(a[i]), y = support::csv_fields(b[i]);
+    ASSERT_EQ(x.size(), header.size());
+    for (std::size_t c = 0; c < header.size(); ++c) {
+      if (header[c] == "wall_time") continue;
+      if (header[c] == "max_normal_force" || header[c].starts_with("final_")) {
+        EXPECT_NEAR(std::stod(x[c]), std::stod(y[c]), 1e-9) << header[c] << " of run " << x[0];
+      } else {
+        EXPECT_EQ(x[c], y[c]) << header[c] << " of run " << x[0];  // outcome, reason, times, impacts
+      }
+    }
+  }
+}
+
+TEST(FmuEngine, RefusesWhatTheFmusDoNotOffer) {
+  FmuEngine fmu(default_capture_system());
+  RunSpec offset;
+  offset.scenario.target_offset = Vec2(0.01, 0.0);
+  EXPECT_THROW((void)fmu.run(offset), std::invalid_argument);
+  RunSpec refined;
+  refined.scenario.contact_step = 1e-4;
+  EXPECT_THROW((void)fmu.run(refined), std::invalid_argument);
+  RunSpec invalid;
+  invalid.scenario.contact.stiffness = -1.0;
+  EXPECT_THROW((void)fmu.run(invalid), std::invalid_argument);
+  EXPECT_THROW((void)engine_factory(EngineKind::fmu, {"/nonexistent/capture.ssp"}), std::invalid_argument);
+}
