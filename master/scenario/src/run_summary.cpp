@@ -17,7 +17,11 @@ bool RunSummarizer::update(const RunSignals& s) {
   summary_.final_base_spin = s.base_spin;
   summary_.max_normal_force =
       std::max({summary_.max_normal_force, s.normal_force[0], s.normal_force[1]});
-  summary_.verdict = monitor_.update(s.outcome);
+  // Copy the verdict (and its reason string) once, when it is decided: no allocation per step.
+  const bool was_decided = monitor_.decided();
+  if (monitor_.update(s.outcome).outcome != Outcome::undecided && !was_decided) {
+    summary_.verdict = monitor_.verdict();
+  }
   return monitor_.decided();
 }
 
