@@ -30,10 +30,9 @@ const RunSummary& RunSummarizer::finish() {
   return summary_;
 }
 
-namespace {
-std::string json_string(const std::string& s) {
+std::string json_quoted(std::string_view text) {
   std::string out = "\"";
-  for (char c : s) {
+  for (char c : text) {
     if (c == '"' || c == '\\') {
       out += '\\';
       out += c;
@@ -47,6 +46,8 @@ std::string json_string(const std::string& s) {
   }
   return out + "\"";
 }
+
+namespace {
 std::string number(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.9g", v);
@@ -57,8 +58,8 @@ std::string number(double v) {
 std::string to_json(const RunSummary& s) {
   const bool captured = s.verdict.outcome == Outcome::capture;
   std::string j = "{\n";
-  j += "  \"outcome\": " + json_string(to_string(s.verdict.outcome)) + ",\n";
-  j += "  \"reason\": " + json_string(s.verdict.reason) + ",\n";
+  j += "  \"outcome\": " + json_quoted(to_string(s.verdict.outcome)) + ",\n";
+  j += "  \"reason\": " + json_quoted(s.verdict.reason) + ",\n";
   j += "  \"decided_time\": " + number(s.verdict.time) + ",\n";
   j += "  \"capture_time\": " + (captured ? number(s.verdict.time) : std::string("null")) + ",\n";
   j += "  \"end_time\": " + number(s.end_time) + ",\n";

@@ -7,6 +7,7 @@
 
 #include "dualcap/sweep/parameter_table.hpp"
 #include "dualcap/sweep/trajectory_csv.hpp"
+#include "dualcap/scenario/run_summary.hpp"
 #include "text.hpp"
 
 namespace dualcap::sweep {
@@ -23,19 +24,19 @@ void write_text(const std::filesystem::path& file, const std::string& content) {
 std::string case_manifest(const CaseSettings& s) {
   std::string j = "{\n";
   j += "  \"case\": " + std::to_string(s.paper.number) + ",\n";
-  j += "  \"engine\": " + text::json_quoted(s.engine_name) + ",\n";
+  j += "  \"engine\": " + scenario::json_quoted(s.engine_name) + ",\n";
   j += "  \"run_on\": " + std::string(s.spec.options.stop_when_decided ? "false" : "true") + ",\n";
   j += "  \"paper\": {\"tracking_angle_deg\": " + text::number(s.paper.tracking_angle_deg) +
        ", \"speed_ratio\": " + text::number(s.paper.speed_ratio) +
        ", \"approach_speed\": " + text::number(s.paper.approach_speed) +
-       ", \"outcome\": " + text::json_quoted(scenario::to_string(s.paper.paper_outcome)) +
-       ", \"statement\": " + text::json_quoted(s.paper.paper_statement) + "},\n";
+       ", \"outcome\": " + scenario::json_quoted(scenario::to_string(s.paper.paper_outcome)) +
+       ", \"statement\": " + scenario::json_quoted(s.paper.paper_statement) + "},\n";
   j += "  \"set\": [";
-  for (std::size_t i = 0; i < s.assignments.size(); ++i) j += (i ? ", " : "") + text::json_quoted(s.assignments[i]);
+  for (std::size_t i = 0; i < s.assignments.size(); ++i) j += (i ? ", " : "") + scenario::json_quoted(s.assignments[i]);
   j += "],\n  \"parameters\": {\n";
   const auto parameters = parameter_table().parameters();
   for (std::size_t i = 0; i < parameters.size(); ++i) {
-    j += "    " + text::json_quoted(parameters[i].name) + ": " + text::number(parameters[i].get(s.spec)) +
+    j += "    " + scenario::json_quoted(parameters[i].name) + ": " + text::number(parameters[i].get(s.spec)) +
          (i + 1 < parameters.size() ? ",\n" : "\n");
   }
   return j + "  }\n}\n";

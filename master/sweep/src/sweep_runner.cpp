@@ -13,6 +13,7 @@
 #include <unordered_set>
 
 #include "dualcap/sweep/sweep_table.hpp"
+#include "dualcap/scenario/run_summary.hpp"
 #include "text.hpp"
 
 namespace dualcap::sweep {
@@ -109,12 +110,12 @@ RunRecord run_one(RunEngine& engine, const SweepSettings& s, std::size_t id) {
 std::string sweep_manifest(const SweepSettings& s) {
   std::string j = "{\n";
   j += "  \"format\": \"dualcap sweep 1\",\n";
-  j += "  \"engine\": " + text::json_quoted(s.engine_name) + ",\n";
-  j += "  \"design\": " + text::json_quoted(s.design->description()) + ",\n";
+  j += "  \"engine\": " + scenario::json_quoted(s.engine_name) + ",\n";
+  j += "  \"design\": " + scenario::json_quoted(s.design->description()) + ",\n";
   j += "  \"total_runs\": " + std::to_string(s.design->size()) + ",\n";
-  j += "  \"shard\": " + text::json_quoted(s.shard.text()) + ",\n";
+  j += "  \"shard\": " + scenario::json_quoted(s.shard.text()) + ",\n";
   j += "  \"set\": [";
-  for (std::size_t i = 0; i < s.assignments.size(); ++i) j += (i ? ", " : "") + text::json_quoted(s.assignments[i]);
+  for (std::size_t i = 0; i < s.assignments.size(); ++i) j += (i ? ", " : "") + scenario::json_quoted(s.assignments[i]);
   j += "]\n}\n";
   return j;
 }

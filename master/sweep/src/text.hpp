@@ -21,7 +21,5 @@ namespace dualcap::sweep::text {
 [[nodiscard]] std::string csv_quoted(std::string_view text);
 // A CSV line split into fields, quotes removed ("" inside quotes is one ").
 [[nodiscard]] std::vector<std::string> csv_fields(std::string_view line);
-// A JSON string literal.
-[[nodiscard]] std::string json_quoted(std::string_view text);
 
 }  // namespace dualcap::sweep::text

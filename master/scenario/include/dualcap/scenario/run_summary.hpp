@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <string_view>
 
 #include "dualcap/scenario/outcome.hpp"
 
@@ -43,6 +44,9 @@ class RunSummarizer {
   RunSummary summary_;
   bool started_ = false;
 };
+
+// A JSON string literal of `text`: quotes, backslashes and control characters escaped.
+std::string json_quoted(std::string_view text);
 
 // summary.json's content (one object, keys in a fixed order).
 std::string to_json(const RunSummary& summary);
