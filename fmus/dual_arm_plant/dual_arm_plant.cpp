@@ -153,11 +153,15 @@ void DualArmPlant::publish(const plant::RobotModel& model, const plant::PlantSta
   }
   const BodyState2 target = s.target();
   body(out_.target, target);
-  const plant::Momentum robot = model.momentum(q, qdot);
+  // The base rows of H qdot (Eq. 1) are the robot's linear momentum and its angular momentum
+  // about the base centre of mass: the same as RobotModel::momentum without a second pass over
+  // the chain on every step. About the origin: L = L_b + p_b x P.
+  const Eigen::Vector3d base_rows = kinematics_.mass_matrix.topRows<3>() * qdot;
+  const Vec2 linear = base_rows.head<2>();
   const plant::Momentum tgt = plant::target_momentum(params_.target, target);
-  out_.robot_px = robot.linear.x();
-  out_.robot_py = robot.linear.y();
-  out_.robot_l = robot.angular;
+  out_.robot_px = linear.x();
+  out_.robot_py = linear.y();
+  out_.robot_l = base_rows[2] + cross(Vec2{s.q[base_x], s.q[base_y]}, linear);
   out_.target_px = tgt.linear.x();
   out_.target_py = tgt.linear.y();
   out_.target_l = tgt.angular;

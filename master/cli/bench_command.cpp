@@ -1,16 +1,24 @@
 // dualcap bench: Case 3 over a simulated interval on each execution path, repeated, reported as
 // medians with ratios against the in-process baseline measured in the same process.
 #include <sys/resource.h>
+#include <time.h>
 
 #include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "arguments.hpp"
+#include "dualcap/master/algorithm/simulation.hpp"
+#include "dualcap/master/ssp/system_package.hpp"
+#include "dualcap/master/system/system.hpp"
+#include "dualcap/master/system/system_simulation.hpp"
 #include "dualcap/scenario/direct_run.hpp"
 #include "dualcap/scenario/paper_cases.hpp"
 
@@ -20,32 +28,78 @@ namespace {
 constexpr std::array kFlags{
     Flag{"--repeat", "N", Arity::One, "runs per path; the median is reported (default 7)"},
     Flag{"--sim-time", "T", Arity::One, "simulated time per run in s (default 20)"},
+    Flag{"--step", "H", Arity::One, "communication step of (a) and (b) in s (default 0.001)"},
+    Flag{"--system", "FILE", Arity::One,
+         "capture system for (a), .ssd or .ssp (default: capture/SystemStructure.ssd beside dualcap)"},
+    Flag{"--skip-fmu", "", Arity::Switch, "leave out path (a)"},
 };
 
 constexpr CommandSyntax kSyntax{
     "bench", "", 0, 0,
-    "Times Case 3 (theta_h 65 deg, K_h 7, V_h 0.25 m/s) on each path: (b) the physics libraries\n"
-    "coupled in-process at the default 1 ms step, (c) the monolithic reference (contact inside the\n"
-    "ODE, tight tolerance). Runs on past the outcome so every path simulates the same interval.\n"
-    "Reports the median wall time, the real-time factor and the ratio to (b).",
+    "Times Case 3 (theta_h 65 deg, K_h 7, V_h 0.25 m/s) on each path: (a) the three FMUs through\n"
+    "the master (SystemSimulation, Gauss-Seidel), (b) the physics libraries coupled in-process at\n"
+    "the same step and ordering, (c) the monolithic reference (contact inside the ODE, the\n"
+    "accuracy table's tolerance). Runs on past the outcome so every path simulates the same\n"
+    "interval. Reports the median wall time, the time per communication step, the real-time\n"
+    "factor, the ratios to (b) and (c), and the peak resident set size.",
     kFlags};
 
 struct PathTiming {
   std::string name;
-  std::vector<double> seconds;
+  std::vector<double> seconds;      // wall
+  std::vector<double> cpu_seconds;  // this thread's CPU time: on a shared machine the wall time
+                                    // also counts the time others held the core
   std::int64_t steps = 0;
-  double median() const {
-    std::vector<double> s = seconds;
+  double median() const { return median_of(seconds); }
+  double cpu_median() const { return median_of(cpu_seconds); }
+
+  static double median_of(std::vector<double> s) {
     std::sort(s.begin(), s.end());
     return s[s.size() / 2];
   }
 };
+
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 double peak_rss_mib() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   return static_cast<double>(usage.ru_maxrss) / 1024.0;  // Linux: kilobytes
 }
+
+// build/dualcap finds build/capture/SystemStructure.ssd (target capture_ssp) from its own path,
+// so the command works from any working directory.
+std::filesystem::path default_capture_system() {
+  std::error_code error;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", error);
+  if (error) return "capture/SystemStructure.ssd";
+  return exe.parent_path() / "capture" / "SystemStructure.ssd";
+}
+
+// Path (a): the system is unpacked and checked once (as a sweep does); each run instantiates
+// the three units, initialises and steps them - the cost of a run through the master.
+class FmuPath {
+ public:
+  FmuPath(const std::filesystem::path& file, double step, double sim_time)
+      : package_(master::ssp::SystemPackage::open(file)),
+        system_(master::System::load(package_.structure())),
+        settings_{0.0, sim_time, step, std::nullopt} {}
+
+  std::int64_t run() const {
+    master::SystemSetup setup;  // Gauss-Seidel, the system's output connectors recorded
+    master::SystemSimulation simulation(system_, std::move(setup));
+    return master::run(simulation, settings_, {}).steps;
+  }
+
+ private:
+  master::ssp::SystemPackage package_;
+  master::System system_;
+  master::RunSettings settings_;
+};
 
 }  // namespace
 
@@ -57,12 +111,14 @@ int bench_main(std::span<const std::string_view> words) {
   }
   const int repeat = static_cast<int>(args.number("--repeat").value_or(7));
   const double sim_time = args.number("--sim-time").value_or(20.0);
+  const double step = args.number("--step").value_or(1e-3);
   if (repeat < 1) throw UsageError("--repeat takes a whole number >= 1");
   if (!(sim_time > 0)) throw UsageError("--sim-time takes a time > 0");
+  if (!(step > 0) || step > sim_time) throw UsageError("--step takes a time > 0 and <= --sim-time");
 
   const scenario::PaperCase c = *scenario::paper_case(3);
-  const direct::Scenario base =
-      direct::Scenario::paper(c.tracking_angle_deg, c.speed_ratio, c.approach_speed);
+  direct::Scenario base = direct::Scenario::paper(c.tracking_angle_deg, c.speed_ratio, c.approach_speed);
+  base.communication_step = step;
 
   struct Path {
     const char* name;
@@ -78,29 +134,48 @@ int bench_main(std::span<const std::string_view> words) {
   direct::Scenario reference = base;
   reference.integrator.relative_tolerance = 1e-11;
   reference.integrator.absolute_tolerance = 1e-13;
-  const std::vector<Path> paths{
-      {"(b) in-process, 1 ms", [&] { return run_direct_path(base, direct::ContactCoupling::sampled); }},
-      {"(c) monolithic reference", [&] { return run_direct_path(reference, direct::ContactCoupling::continuous); }},
-  };
+
+  std::optional<FmuPath> fmu;
+  if (!args.has("--skip-fmu")) {
+    const std::filesystem::path file = args.value("--system").value_or(default_capture_system().string());
+    if (!std::filesystem::exists(file)) {
+      throw UsageError("--system: no capture system at " + file.string() +
+                       " (build the target capture_ssp, give --system FILE or --skip-fmu)");
+    }
+    fmu.emplace(file, step, sim_time);
+  }
+
+  std::vector<Path> paths;
+  if (fmu) paths.push_back({"(a) FMUs + master", [&] { return fmu->run(); }});
+  paths.push_back({"(b) in-process", [&] { return run_direct_path(base, direct::ContactCoupling::sampled); }});
+  paths.push_back(
+      {"(c) monolithic reference", [&] { return run_direct_path(reference, direct::ContactCoupling::continuous); }});
 
   std::vector<PathTiming> timings;
   for (const Path& p : paths) {
-    PathTiming t{p.name, {}, 0};
+    PathTiming t{p.name, {}, {}, 0};
     for (int i = 0; i < repeat; ++i) {
+      const double cpu_start = thread_cpu_seconds();
       const auto start = std::chrono::steady_clock::now();
       t.steps = p.run();
       t.seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      t.cpu_seconds.push_back(thread_cpu_seconds() - cpu_start);
     }
     timings.push_back(std::move(t));
   }
 
-  const double baseline = timings.front().median();
-  std::printf("Case 3, %g s simulated, median of %d runs\n\n", sim_time, repeat);
-  std::printf("%-28s %12s %12s %14s %10s\n", "path", "median [s]", "per step", "real-time x", "ratio/(b)");
+  const double direct_median = timings[fmu ? 1 : 0].median();
+  const double monolithic_median = timings.back().median();
+  std::printf("Case 3, %g s simulated, step %g s, median of %d runs\n\n", sim_time, step, repeat);
+  std::printf("%-26s %11s %8s %12s %12s %10s %10s %12s %10s\n", "path", "median [s]", "steps", "per step",
+              "real-time x", "ratio/(b)", "ratio/(c)", "CPU/step", "CPU/(b)");
+  const double direct_cpu = timings[fmu ? 1 : 0].cpu_median();
   for (const PathTiming& t : timings) {
     const double m = t.median();
-    std::printf("%-28s %12.4f %9.2f us %14.1f %10.2f\n", t.name.c_str(), m,
-                1e6 * m / static_cast<double>(t.steps), sim_time / m, m / baseline);
+    const double steps = static_cast<double>(t.steps);
+    std::printf("%-26s %11.4f %8lld %9.2f us %12.1f %10.3f %10.3f %9.2f us %10.3f\n", t.name.c_str(), m,
+                static_cast<long long>(t.steps), 1e6 * m / steps, sim_time / m, m / direct_median,
+                m / monolithic_median, 1e6 * t.cpu_median() / steps, t.cpu_median() / direct_cpu);
   }
   std::printf("\npeak RSS %.1f MiB\n", peak_rss_mib());
   return 0;

@@ -1,8 +1,10 @@
 #include "dualcap/plant/robot_model.hpp"
 
+#include <array>
 #include <cmath>
 
 #include <Eigen/Cholesky>
+#include <Eigen/LU>
 
 #include "chain.hpp"
 
@@ -99,8 +101,32 @@ RobotVector RobotModel::forward_dynamics(const RobotKinematics& kin,
                                  tip_wrench[k].moment};
     generalized_force.noalias() += kin.tips[k].jacobian.transpose() * wrench;
   }
-  const Eigen::LDLT<RobotMatrix> factor(kin.mass_matrix);
-  return factor.solve(generalized_force - kin.velocity_terms);
+  const RobotVector rhs = generalized_force - kin.velocity_terms;
+
+  // H is an arrow (evaluate(): a link moves with the base and its own arm only),
+  //   H = [H_b H_b1 H_b2; H_b1^T H_1 0; H_b2^T 0 H_2],
+  // so each arm's 3x3 block is eliminated onto the base (Schur complement): three closed-form
+  // 3x3 inverses (the blocks are symmetric positive definite and well scaled: kg m^2) instead
+  // of one pivoting 9x9 LDLT, no fill-in, no allocation.
+  const RobotMatrix& h = kin.mass_matrix;
+  Eigen::Matrix3d schur = h.topLeftCorner<3, 3>();
+  Eigen::Vector3d base_rhs = rhs.head<3>();
+  std::array<Eigen::Matrix3d, kArms> arm_coupling;  // H_k^-1 H_bk^T
+  std::array<Eigen::Vector3d, kArms> arm_free;      // H_k^-1 rhs_k
+  for (int k = 0; k < kArms; ++k) {
+    const int a = index::arm(k);
+    const Eigen::Matrix3d arm_inverse = h.block<3, 3>(a, a).inverse();
+    arm_coupling[k].noalias() = arm_inverse * h.block<3, 3>(a, 0);
+    arm_free[k].noalias() = arm_inverse * rhs.segment<3>(a);
+    schur.noalias() -= h.block<3, 3>(0, a) * arm_coupling[k];
+    base_rhs.noalias() -= h.block<3, 3>(0, a) * arm_free[k];
+  }
+  RobotVector qddot;
+  qddot.head<3>().noalias() = schur.inverse() * base_rhs;
+  for (int k = 0; k < kArms; ++k) {
+    qddot.segment<3>(index::arm(k)) = arm_free[k] - arm_coupling[k] * qddot.head<3>();
+  }
+  return qddot;
 }
 
 Momentum RobotModel::momentum(const RobotVector& q, const RobotVector& qdot) const {
