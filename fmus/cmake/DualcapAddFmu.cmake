@@ -4,6 +4,9 @@
 # layer's entry points, generates modelDescription.xml and documentation/index.html from the
 # same declarations with <modelIdentifier>_describe, and packs OUTPUT_DIR/<modelIdentifier>.fmu
 # (default: <build>/fmus). The binary exports only fmi2* and links everything else statically.
+# Sanitizer builds (.ci/sanitizers): the FMUs link the C++ runtime dynamically, like the
+# instrumented process that loads them.
+option(DUALCAP_SANITIZE "Build for a sanitizer run: FMUs link libstdc++ dynamically" OFF)
 set(DUALCAP_FMU_EXPORT_MAP ${CMAKE_CURRENT_LIST_DIR}/fmi2_exports.map CACHE INTERNAL "version script of the FMU binaries")
 
 function(dualcap_add_fmu name)
@@ -30,9 +33,12 @@ function(dualcap_add_fmu name)
     -Wl,--version-script=${map}
     -Wl,--exclude-libs,ALL
     -Wl,-z,defs
-    -Wl,--as-needed
-    -static-libgcc
-    -static-libstdc++)
+    -Wl,--as-needed)
+  # A sanitizer runtime is shared by the test process and every FMU it dlopens; a private
+  # static libstdc++ inside the FMU would bypass its interceptors (new/delete, exceptions).
+  if(NOT DUALCAP_SANITIZE)
+    target_link_options(${name} PRIVATE -static-libgcc -static-libstdc++)
+  endif()
 
   add_executable(${name}_describe ${ARG_SOURCES})
   target_link_libraries(${name}_describe PRIVATE dualcap_fmu_describe_main dualcap_fmu_describe ${ARG_LIBS})

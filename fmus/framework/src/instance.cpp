@@ -70,7 +70,9 @@ Instance::Instance(std::string name, const fmi2CallbackFunctions& callbacks, boo
       guid_(std::move(guid)),
       guid_hash_(fnv1a64(guid_)),
       resource_directory_(std::move(resource_directory)) {
-  // Errors are always reported; the debug categories follow loggingOn.
+  // Failures are always reported (a discarded step's reason too: an importer that did not ask
+  // for debug logging still has to tell its user why the run ended); the rest follows loggingOn.
+  log_enabled_.set(index(LogCategory::status_discard));
   log_enabled_.set(index(LogCategory::status_error));
   log_enabled_.set(index(LogCategory::status_fatal));
   if (logging_on) log_enabled_.set();
@@ -348,66 +350,89 @@ fmi2Status Instance::set_string(const fmi2ValueReference vr[], std::size_t n,
 
 // ---- FMU state
 
+StateBlob* Instance::own_state(fmi2FMUstate state) const noexcept {
+  const auto it = std::find_if(states_.begin(), states_.end(),
+                               [state](const auto& blob) { return blob.get() == state; });
+  return it == states_.end() ? nullptr : it->get();
+}
+
+StateBlob* Instance::new_state() {
+  states_.push_back(std::make_unique<StateBlob>());
+  return states_.back().get();
+}
+
+namespace {
+constexpr std::string_view kForeignState = "FMUstate was not given out by this instance (or was freed)";
+}
+
 fmi2Status Instance::get_fmu_state(fmi2FMUstate* state) {
   if (state == nullptr) return bad_call(Call::GetFMUstate, "FMUstate is NULL");
-  model_->capture_internal_state();
-  std::unique_ptr<StateBlob> fresh;
-  StateBlob* blob = static_cast<StateBlob*>(*state);  // non-NULL: overwrite a state we gave out
-  if (blob == nullptr) {
-    fresh = std::make_unique<StateBlob>();
-    blob = fresh.get();
+  StateBlob* blob = nullptr;
+  if (*state != nullptr) {  // overwrite a state we gave out
+    blob = own_state(*state);
+    if (blob == nullptr) return bad_call(Call::GetFMUstate, kForeignState);
   }
+  model_->capture_internal_state();
+  if (blob == nullptr) blob = new_state();
   write_state(*model_, layer_, guid_hash_, blob->bytes);
-  if (fresh) *state = fresh.release();
+  *state = blob;
   return fmi2OK;
 }
 
 fmi2Status Instance::set_fmu_state(fmi2FMUstate state) {
   if (state == nullptr) return bad_call(Call::SetFMUstate, "FMUstate is NULL");
-  const auto& bytes = static_cast<const StateBlob*>(state)->bytes;
-  check_state(*model_, guid_hash_, bytes);
-  layer_ = read_state(*model_, bytes);
+  const StateBlob* blob = own_state(state);
+  if (blob == nullptr) return bad_call(Call::SetFMUstate, kForeignState);
+  check_state(*model_, guid_hash_, blob->bytes);
+  layer_ = read_state(*model_, blob->bytes);
   model_->restore_internal_state();
   return fmi2OK;
 }
 
 fmi2Status Instance::free_fmu_state(fmi2FMUstate* state) {
   if (state == nullptr) return bad_call(Call::FreeFMUstate, "FMUstate is NULL");
-  std::unique_ptr<StateBlob> owned(static_cast<StateBlob*>(*state));
+  if (*state == nullptr) return fmi2OK;  // nothing to free
+  const auto it = std::find_if(states_.begin(), states_.end(),
+                               [&](const auto& blob) { return blob.get() == *state; });
+  if (it == states_.end()) return bad_call(Call::FreeFMUstate, kForeignState);
+  states_.erase(it);
   *state = nullptr;
   return fmi2OK;
 }
 
 fmi2Status Instance::serialized_fmu_state_size(fmi2FMUstate state, std::size_t* size) {
   if (state == nullptr || size == nullptr) return bad_call(Call::SerializedFMUstateSize, "NULL argument");
-  *size = static_cast<const StateBlob*>(state)->bytes.size();
+  const StateBlob* blob = own_state(state);
+  if (blob == nullptr) return bad_call(Call::SerializedFMUstateSize, kForeignState);
+  *size = blob->bytes.size();
   return fmi2OK;
 }
 
 fmi2Status Instance::serialize_fmu_state(fmi2FMUstate state, fmi2Byte bytes[], std::size_t size) {
   if (state == nullptr || bytes == nullptr) return bad_call(Call::SerializeFMUstate, "NULL argument");
-  const auto& blob = static_cast<const StateBlob*>(state)->bytes;
-  if (size < blob.size()) {
-    return bad_call(Call::SerializeFMUstate, "buffer of " + std::to_string(size) +
-                                                 " bytes, the state needs " + std::to_string(blob.size()));
+  const StateBlob* blob = own_state(state);
+  if (blob == nullptr) return bad_call(Call::SerializeFMUstate, kForeignState);
+  if (size < blob->bytes.size()) {
+    return bad_call(Call::SerializeFMUstate, "buffer of " + std::to_string(size) + " bytes, the state needs " +
+                                                 std::to_string(blob->bytes.size()));
   }
-  std::memcpy(bytes, blob.data(), blob.size());
+  std::memcpy(bytes, blob->bytes.data(), blob->bytes.size());
   return fmi2OK;
 }
 
 fmi2Status Instance::deserialize_fmu_state(const fmi2Byte bytes[], std::size_t size,
                                            fmi2FMUstate* state) {
   if (bytes == nullptr || state == nullptr) return bad_call(Call::DeSerializeFMUstate, "NULL argument");
+  StateBlob* blob = nullptr;
+  if (*state != nullptr) {
+    blob = own_state(*state);
+    if (blob == nullptr) return bad_call(Call::DeSerializeFMUstate, kForeignState);
+  }
   const auto view = std::as_bytes(std::span<const fmi2Byte>(bytes, size)).first(
       check_state(*model_, guid_hash_, std::as_bytes(std::span<const fmi2Byte>(bytes, size))));
-  std::unique_ptr<StateBlob> fresh;
-  StateBlob* blob = static_cast<StateBlob*>(*state);
-  if (blob == nullptr) {
-    fresh = std::make_unique<StateBlob>();
-    blob = fresh.get();
-  }
+  if (blob == nullptr) blob = new_state();
   blob->bytes.assign(view.begin(), view.end());
-  if (fresh) *state = fresh.release();
+  *state = blob;
   return fmi2OK;
 }
 

@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "call_rules.hpp"
 #include "dualcap/fmi2/fmi2_types.h"
@@ -79,6 +80,11 @@ class Instance final : public LogSink {
   bool settable(const Variable& v) const;
   bool refresh_initial_outputs();
   bool parameters_valid();
+  // The FMU states this instance gave out and not yet freed: a handle that is not one of them
+  // (freed twice, another instance's, garbage) is refused instead of dereferenced. Freed with
+  // the instance, as fmi2FreeInstance frees everything the FMU allocated.
+  StateBlob* own_state(fmi2FMUstate state) const noexcept;
+  StateBlob* new_state();
   fmi2Status bad_call(Call call, std::string_view why);
   fmi2Status invalid_parameters(std::string_view library_message);
 
@@ -91,6 +97,7 @@ class Instance final : public LogSink {
   std::uint64_t guid_hash_;
   std::string resource_directory_;
   LayerState layer_;
+  std::vector<std::unique_ptr<StateBlob>> states_;
 };
 
 template <class Op>
