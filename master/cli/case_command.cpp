@@ -3,8 +3,10 @@
 #include <array>
 #include <cstdio>
 #include <string>
+#include <utility>
 
 #include "arguments.hpp"
+#include "run_engine_flags.hpp"
 #include "dualcap/sweep/case_run.hpp"
 #include "dualcap/sweep/figures.hpp"
 #include "dualcap/sweep/parameter_table.hpp"
@@ -16,11 +18,11 @@ constexpr std::array kFlags{
     Flag{"--out", "DIR", Arity::One, "output directory (default: caseN)"},
     Flag{"--set", "NAME=VALUE", Arity::Repeated, "change a parameter (names: --list-parameters)"},
     Flag{"--run-on", "", Arity::Switch, "keep simulating to end_time once the outcome is decided (for the figures)"},
-    Flag{"--engine", "KIND", Arity::One, "fmu (the three FMUs through the master, default) or direct (the libraries in-process)"},
-    Flag{"--system", "FILE", Arity::One, "the capture system for --engine fmu, .ssp or .ssd (default: this build's)"},
+    kEngineFlag,
+    kSystemFlag,
     Flag{"--output-interval", "H", Arity::One, "time between trajectory rows in s (default 0.005; 0: every communication point)"},
     Flag{"--no-figures", "", Arity::Switch, "write the CSV and JSON only"},
-    Flag{"--list-parameters", "", Arity::Switch, "list the parameter names with unit, default and meaning, and exit"},
+    kListParametersFlag,
 };
 
 constexpr CommandSyntax kSyntax{
@@ -39,10 +41,7 @@ int case_main(std::span<const std::string_view> words) {
     std::fputs(help_text(kSyntax).c_str(), stdout);
     return 0;
   }
-  if (args.has("--list-parameters")) {
-    std::fputs(sweep::parameter_table().listing(sweep::RunSpec{}).c_str(), stdout);
-    return 0;
-  }
+  if (list_parameters_if_asked(args)) return 0;
   if (args.operands().empty()) throw UsageError("missing 1|2|3");
   const std::string& number = args.operands().front();
   const auto paper = number.size() == 1 ? scenario::paper_case(number[0] - '0') : std::nullopt;
@@ -55,16 +54,9 @@ int case_main(std::span<const std::string_view> words) {
   settings.assignments.assign(sets.begin(), sets.end());
   sweep::apply(settings.spec, sweep::parse_assignments(sets));
   settings.spec.options.stop_when_decided = !args.has("--run-on");
-  const std::string engine = args.value("--engine").value_or("fmu");
-  const auto kind = sweep::parse_engine_kind(engine);
-  if (!kind) throw UsageError("--engine: \"" + engine + "\" is not fmu or direct");
-  sweep::EngineOptions engine_options;
-  if (const auto system = args.value("--system")) {
-    if (*kind != sweep::EngineKind::fmu) throw UsageError("--system goes with --engine fmu");
-    engine_options.system_file = *system;
-  }
-  settings.engine = sweep::engine_factory(*kind, engine_options);
-  settings.engine_name = engine_options.system_file.empty() ? engine : engine + " " + engine_options.system_file;
+  EngineChoice engine = engine_choice(args);
+  settings.engine = std::move(engine.factory);
+  settings.engine_name = engine.name;
   settings.out_dir = args.value("--out").value_or("case" + number);
   if (const auto h = args.number("--output-interval")) {
     if (*h < 0) throw UsageError("--output-interval must be >= 0");
@@ -74,7 +66,7 @@ int case_main(std::span<const std::string_view> words) {
   const sweep::CaseReport report = sweep::run_case(settings);
   const auto& v = report.summary.verdict;
   std::printf("case %d (theta_h = %g deg, K_h = %g, V_h = %g m/s), engine %s: %s at t = %.3f s\n", paper->number,
-              paper->tracking_angle_deg, paper->speed_ratio, paper->approach_speed, engine.c_str(),
+              paper->tracking_angle_deg, paper->speed_ratio, paper->approach_speed, engine.kind.c_str(),
               scenario::to_string(v.outcome), v.time);
   std::printf("  %s; impacts %d + %d; final omega target %.4f, base %.4f rad/s; max normal force %.3g N\n",
               v.reason.c_str(), report.summary.impacts[0], report.summary.impacts[1], report.summary.final_target_spin,

@@ -5,8 +5,10 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "arguments.hpp"
+#include "run_engine_flags.hpp"
 #include "dualcap/sweep/figures.hpp"
 #include "dualcap/sweep/monte_carlo.hpp"
 #include "dualcap/sweep/sweep_runner.hpp"
@@ -24,12 +26,12 @@ constexpr std::array kFlags{
     Flag{"--monte-carlo", "N", Arity::One, "N runs drawn from the distributions of --dist instead of a grid"},
     Flag{"--seed", "S", Arity::One, "Monte Carlo seed (default 1)"},
     Flag{"--dist", "FILE", Arity::One, "distributions, one 'name = uniform a b | normal mu sigma | lognormal mu sigma' per line"},
-    Flag{"--engine", "KIND", Arity::One, "fmu (the three FMUs through the master, default) or direct (the libraries in-process)"},
-    Flag{"--system", "FILE", Arity::One, "the capture system for --engine fmu, .ssp or .ssd (default: this build's)"},
+    kEngineFlag,
+    kSystemFlag,
     Flag{"--max-runs", "N", Arity::One, "stop after N runs (a time-limited job; --resume continues)"},
     Flag{"--progress", "MODE", Arity::One, "auto (default: a bar on a terminal, lines otherwise), bar, lines or none"},
     Flag{"--no-figures", "", Arity::Switch, "do not draw the outcome maps"},
-    Flag{"--list-parameters", "", Arity::Switch, "list the parameter names with unit, default and meaning, and exit"},
+    kListParametersFlag,
 };
 
 constexpr CommandSyntax kSyntax{
@@ -69,10 +71,7 @@ int sweep_main(std::span<const std::string_view> words) {
     std::fputs(help_text(kSyntax).c_str(), stdout);
     return 0;
   }
-  if (args.has("--list-parameters")) {
-    std::fputs(sweep::parameter_table().listing(sweep::RunSpec{}).c_str(), stdout);
-    return 0;
-  }
+  if (list_parameters_if_asked(args)) return 0;
   sweep::SweepSettings settings;
   settings.out_dir = args.value("--out").value_or("sweep");
 
@@ -97,16 +96,9 @@ int sweep_main(std::span<const std::string_view> words) {
   }
   settings.assignments.assign(sets.begin(), sets.end());
   sweep::apply(settings.base, assignments);
-  const std::string engine = args.value("--engine").value_or("fmu");
-  const auto kind = sweep::parse_engine_kind(engine);
-  if (!kind) throw UsageError("--engine: \"" + engine + "\" is not fmu or direct");
-  sweep::EngineOptions engine_options;
-  if (const auto system = args.value("--system")) {
-    if (*kind != sweep::EngineKind::fmu) throw UsageError("--system goes with --engine fmu");
-    engine_options.system_file = *system;
-  }
-  settings.engine = sweep::engine_factory(*kind, engine_options);
-  settings.engine_name = engine_options.system_file.empty() ? engine : engine + " " + engine_options.system_file;
+  EngineChoice engine = engine_choice(args);
+  settings.engine = std::move(engine.factory);
+  settings.engine_name = std::move(engine.name);
   if (const auto jobs = whole_number(args, "--jobs")) {
     if (*jobs == 0 || *jobs > 1024) throw UsageError("--jobs must be 1 .. 1024");
     settings.jobs = static_cast<unsigned>(*jobs);
