@@ -1,6 +1,8 @@
 // The per-step contact path must not allocate: count global allocations around the calls.
 #include <gtest/gtest.h>
 
+#include "counting_operator_new.hpp"
+
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
@@ -11,17 +13,8 @@
 #include "dualcap/contact/tip_contact.hpp"
 
 namespace {
-// Test-binary instrumentation only: the replaced operator new below counts into it.
-std::atomic<long> allocation_count{0};
+std::atomic<long>& allocation_count = dualcap::testing::operator_new_calls;
 }  // namespace
-
-void* operator new(std::size_t size) {
-  allocation_count.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace dualcap::contact {
 namespace {

@@ -2,6 +2,8 @@
 // every phase (this executable's replacement counts; it changes nothing else).
 #include <gtest/gtest.h>
 
+#include "counting_operator_new.hpp"
+
 #include <atomic>
 #include <cstdlib>
 #include <new>
@@ -10,16 +12,8 @@
 #include "robot_fixtures.hpp"
 
 namespace {
-std::atomic<long> allocations{0};
+std::atomic<long>& allocations = dualcap::testing::operator_new_calls;
 }  // namespace
-
-void* operator new(std::size_t size) {
-  allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace dualcap::controller {
 namespace {

@@ -4,6 +4,8 @@
 // inside their shared objects, is not counted: the FMU tests check their side).
 #include <gtest/gtest.h>
 
+#include "counting_operator_new.hpp"
+
 #include <atomic>
 #include <cstdlib>
 #include <new>
@@ -14,16 +16,8 @@
 #include "support.hpp"
 
 namespace {
-std::atomic<long> allocation_count{0};  // test-binary instrumentation only
+std::atomic<long>& allocation_count = dualcap::testing::operator_new_calls;
 }  // namespace
-
-void* operator new(std::size_t size) {
-  allocation_count.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace dualcap::sweep {
 namespace {
