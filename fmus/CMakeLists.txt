@@ -10,6 +10,7 @@ add_library(dualcap_fmu_framework STATIC
 )
 add_library(dualcap::fmu_framework ALIAS dualcap_fmu_framework)
 target_include_directories(dualcap_fmu_framework PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/framework/include)
+target_link_libraries(dualcap_fmu_framework PUBLIC dualcap::planar)  # dualcap::FieldError
 
 # ---- The FMI 2.0 entry points, the state machine and the FMU state: inside every .so
 add_library(dualcap_fmu_entry OBJECT

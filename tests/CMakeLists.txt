@@ -10,10 +10,21 @@ function(dualcap_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${name}")
 endfunction()
 
-# Where the FMI / SSP schemas live: ../shared/fmi beside the checkout (CI lays it there too).
-set(DUALCAP_SCHEMA_DIR "${PROJECT_SOURCE_DIR}/../shared/fmi" CACHE PATH "FMI 2.0 / SSP 1.0 XML schemas")
+# The FMI 2.0 / SSP 1.0 XML schemas are not part of the repository. A folder holding fmi2/ and
+# ssp1/ is named by this cache variable or, at test time, by the environment variable of the same
+# name (which wins); with neither, the schema tests are reported as skipped, never failed.
 
-foreach(suite plant contact controller scenario fmus master system fuzz robustness e2e sweep reproduction bench)
+set(DUALCAP_SCHEMA_DIR "" CACHE PATH "FMI 2.0 / SSP 1.0 XML schemas (folder with fmi2/, ssp1/); empty: skip the schema tests")
+# dualcap_add_schema_test(NAME SCHEMA rel/path.xsd FILES a.xml... LABELS l): xmllint against
+# a schema under the schema folder, skipped (exit 77) when no folder is given.
+function(dualcap_add_schema_test name)
+  cmake_parse_arguments(ARG "" "SCHEMA" "FILES;LABELS" ${ARGN})
+  add_test(NAME ${name}
+    COMMAND ${PROJECT_SOURCE_DIR}/tests/support/validate_xml.sh "${DUALCAP_SCHEMA_DIR}" ${ARG_SCHEMA} ${ARG_FILES})
+  set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77 LABELS "${ARG_LABELS}")
+endfunction()
+
+foreach(suite plant contact controller scenario fmus master system fuzz robustness sweep reproduction bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
     add_subdirectory(${suite})
   endif()

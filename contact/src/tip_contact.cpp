@@ -1,4 +1,4 @@
-// Tip-sphere / target-disc contact, Sec. 3 of the paper in vector form (NOTES.md §3, errata 1.2-1.3).
+// Tip-sphere / target-disc contact, Sec. 3 of the paper in vector form (docs/MODEL.md §3, errata 1.2-1.3).
 //
 // How the paper's Eqs. (7)-(9) map onto the vectors used here:
 //   The paper's contact frame Σ_P' has e_P'x = (cos θ_p, sin θ_p), the outward normal of the target
@@ -25,7 +25,7 @@ void ContactParameters::validate() const {
   detail::require_positive("ContactParameters.target_radius", target_radius);
   detail::require_non_negative("ContactParameters.friction_regularisation", friction_regularisation);
   if (normal_law != NormalLaw::clamped && normal_law != NormalLaw::literal) {
-    detail::reject("ContactParameters.normal_law", "must be clamped or literal",
+    detail::reject("ContactParameters.normal_law", "clamped or literal",
                    static_cast<double>(static_cast<int>(normal_law)));
   }
 }
@@ -33,7 +33,7 @@ void ContactParameters::validate() const {
 namespace {
 
 // Eq. (3)/(4): linear spring-damper along the normal. The clamp keeps the damper from pulling the
-// bodies together while they separate (NOTES.md §3); the literal form is Eq. (3) as printed.
+// bodies together while they separate (docs/MODEL.md §3); the literal form is Eq. (3) as printed.
 double normal_force_magnitude(const ContactParameters& p, double delta, double delta_dot) {
   const double spring_damper = p.stiffness * delta + p.damping * delta_dot;  // Eq. (3)
   return p.normal_law == NormalLaw::clamped ? std::fmax(0.0, spring_damper) : spring_damper;

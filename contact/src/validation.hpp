@@ -5,7 +5,7 @@
 
 namespace dualcap::contact::detail {
 
-// Throws std::invalid_argument "<field> <requirement>, got <value>".
+// Throws dualcap::FieldError "<field> must be <requirement> (got <value>)".
 [[noreturn]] void reject(std::string_view field, std::string_view requirement, double value);
 
 // NaN and infinities fail both checks.

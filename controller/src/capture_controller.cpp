@@ -111,7 +111,7 @@ const ControllerOutputs& CaptureController::step(const ControllerInputs& in) {
   xdot_d.segment<2>(0) = v_d[0];
   xdot_d.segment<2>(3) = v_d[1];
 
-  // phidot_d = J*^-1 (xdot_h^d - drift) (NOTES.md §4): the drift carries the momentum the
+  // phidot_d = J*^-1 (xdot_h^d - drift) (docs/MODEL.md §4): the drift carries the momentum the
   // impacts have given the robot.
   const plant::GeneralizedJacobian g = model_.generalized_jacobian(kin_, in.qdot);
   const Eigen::PartialPivLU<JStar> lu(g.jstar);

@@ -1,4 +1,4 @@
-// Capture sequence by repeated impact (Sec. 4.2, steps 1-6; NOTES.md §4).
+// Capture sequence by repeated impact (Sec. 4.2, steps 1-6; docs/MODEL.md §4).
 //
 // The flags are sampled once per communication step, so "simultaneous" means "in contact in the
 // same step": both flags set in one update is capture (6), including a simultaneous first touch.

@@ -1,8 +1,5 @@
 // Validation of the controller's parameters; kept apart from the controller so that the
 // sequence and tracking tests need no robot model.
-#include <stdexcept>
-#include <string>
-
 #include "dualcap/controller/capture_controller.hpp"
 #include "parameter_check.hpp"
 
@@ -11,8 +8,8 @@ namespace dualcap::controller {
 void ControllerParameters::validate() const {
   try {
     tracking.validate();
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(std::string("tracking.") + e.what());
+  } catch (const FieldError& e) {
+    throw e.prefixed("tracking.");
   }
   using namespace detail;
   require_non_negative("", "approach_speed", approach_speed);

@@ -3,19 +3,16 @@
 #pragma once
 
 #include <cmath>
-#include <sstream>
-#include <stdexcept>
 #include <string>
 #include <string_view>
+
+#include "dualcap/field_error.hpp"
 
 namespace dualcap::controller::detail {
 
 [[noreturn]] inline void reject(std::string_view prefix, std::string_view field,
                                 std::string_view requirement, double value) {
-  std::ostringstream message;
-  message.precision(12);
-  message << prefix << field << " must be " << requirement << " (got " << value << ")";
-  throw std::invalid_argument(message.str());
+  throw FieldError(std::string(prefix).append(field), std::string(requirement), value);
 }
 
 inline void require_finite(std::string_view prefix, std::string_view field, double value) {

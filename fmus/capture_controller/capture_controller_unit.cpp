@@ -48,7 +48,7 @@ CaptureControllerUnit::CaptureControllerUnit()
             "V_h: approach speed of both hands (Table 2); match the plant's init.approach_speed")
       .check(Check::non_negative).library_field("approach_speed");
   parameter("control.confluence_offset", confluence_offset_, d.tracking.confluence_offset, "m",
-            "Moves the aim point outward from x_p; r_s makes the hand arrive touching (NOTES.md §4)")
+            "Moves the aim point outward from x_p; r_s makes the hand arrive touching (docs/MODEL.md §4)")
       .check(Check::non_negative).library_field("tracking.confluence_offset");
   parameter("control.joint_rate_gain", joint_rate_gain_, d.joint_rate_gain, "N.m.s/rad",
             "Joint-rate servo gain: tau = gain (phidot_d - phidot)")

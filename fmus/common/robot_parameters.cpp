@@ -7,7 +7,7 @@ namespace dualcap::fmus {
 using fmu::Check;
 
 void RobotUnit::declare_plant_parameters(plant::PlantParameters& p, bool with_target_inertia) {
-  const plant::PlantParameters paper = plant::PlantParameters::paper();  // Table 1 (NOTES.md §1)
+  const plant::PlantParameters paper = plant::PlantParameters::paper();  // Table 1 (docs/MODEL.md §1)
   parameter("base.mass", p.base.mass, paper.base.mass, "kg", "Mass of the robot base (Table 1)")
       .check(Check::positive).library_field("base.mass");
   parameter("base.inertia", p.base.inertia, paper.base.inertia, "kg.m2",
@@ -53,7 +53,7 @@ void RobotUnit::declare_plant_parameters(plant::PlantParameters& p, bool with_ta
     parameter("target.mass", p.target.mass, paper.target.mass, "kg", "Mass of the target (Table 1)")
         .check(Check::positive).library_field("target.mass");
     parameter("target.inertia", p.target.inertia, paper.target.inertia, "kg.m2",
-              "Moment of inertia of the target (Table 1 value, NOTES.md §1.5)")
+              "Moment of inertia of the target (Table 1 value, docs/MODEL.md §1.5)")
         .check(Check::positive).library_field("target.inertia");
   } else {
     p.target = paper.target;  // the controller's model carries the target, unused by the control law

@@ -23,17 +23,7 @@ DualArmPlant::DualArmPlant()
   declare_plant_parameters(params_, true);
 
   const plant::IntegratorSettings defaults;
-  parameter("init.approach_speed", approach_speed_, 0.25, "m/s",
-            "V_h: initial hand velocities +V_h (hand 1) and -V_h (hand 2) along x with zero robot "
-            "momentum; 0 starts the robot at rest (Table 2, NOTES.md §2)")
-      .library_field("approach_speed");
-  parameter("init.target_spin", target_spin_, 3.0, "rad/s", "Initial spin omega_t of the target (Table 2)")
-      .library_field("target_spin");
-  parameter("init.target_dx", target_dx_, 0.0, "m",
-            "Initial target offset along x from Table 2's position (midway between the tips)");
-  parameter("init.target_dy", target_dy_, 0.0, "m", "Initial target offset along y from Table 2's position");
-  parameter("init.target_vx", target_vx_, 0.0, "m/s", "Initial target velocity along x");
-  parameter("init.target_vy", target_vy_, 0.0, "m/s", "Initial target velocity along y");
+  declare_initial_conditions();
   parameter("solver.method", method_, static_cast<int>(defaults.method),
             "Integrator: 0 CVODE Adams, 1 CVODE BDF, 2 ARKODE explicit Runge-Kutta")
       .min(0).max(2).library_field("method");
@@ -103,6 +93,53 @@ DualArmPlant::DualArmPlant()
   bind_internal_state(internal_);
 }
 
+// The whole state at t = 0 (plant::InitialConditions, defaults = Table 2). Each variable's
+// library field is its own name, so a rejected value is reported under it.
+void DualArmPlant::declare_initial_conditions() {
+  plant::InitialConditions& c = init_;
+  const plant::InitialConditions table2;
+  c = table2;
+  c.approach_speed = 0.25;
+  auto init = [this](const std::string& name, double& value, double start, const char* unit,
+                     const std::string& description) {
+    parameter(name, value, start, unit, description).library_field(name);
+  };
+  init("init.approach_speed", c.approach_speed, c.approach_speed, "m/s",
+       "V_h: initial hand velocities +V_h (hand 1) and -V_h (hand 2) along x with zero robot momentum; "
+       "derives the joint and base rates, which must then be 0. 0: the rates below (Table 2, docs/MODEL.md §2)");
+  static constexpr const char* kPose[] = {"x", "y", "theta"};
+  static constexpr const char* kRate[] = {"vx", "vy", "omega"};
+  static constexpr const char* kPoseUnit[] = {"m", "m", "rad"};
+  static constexpr const char* kRateUnit[] = {"m/s", "m/s", "rad/s"};
+  for (int i = 0; i < 3; ++i) {
+    init(std::string("init.base.") + kPose[i], c.base_pose[i], table2.base_pose[i], kPoseUnit[i],
+         std::string("Initial base ") + kPose[i] + " (centre of mass; Table 2: 0)");
+  }
+  for (int i = 0; i < 3; ++i) {
+    init(std::string("init.base.") + kRate[i], c.base_rate[i], table2.base_rate[i], kRateUnit[i],
+         std::string("Initial base ") + kRate[i] + " (0 unless init.approach_speed = 0)");
+  }
+  for (int k = 0; k < plant::kArms; ++k) {
+    const std::string arm = "arm" + std::to_string(k + 1);
+    for (int j = 0; j < plant::kLinksPerArm; ++j) {
+      const int i = plant::kLinksPerArm * k + j;
+      const std::string joint = "joint " + std::to_string(j + 1) + " of arm " + std::to_string(k + 1);
+      init(fmu::indexed("init." + arm + ".q", j + 1), c.joint_angles[i], table2.joint_angles[i], "rad",
+           "Initial angle of " + joint + ", relative to the previous link (Table 2)");
+      init(fmu::indexed("init." + arm + ".qd", j + 1), c.joint_rates[i], table2.joint_rates[i], "rad/s",
+           "Initial rate of " + joint + " (0 unless init.approach_speed = 0)");
+    }
+  }
+  init("init.target.dx", c.target_offset.x(), 0.0, "m",
+       "Initial target x offset from the midpoint between the tip-sphere centres (Table 2: 0)");
+  init("init.target.dy", c.target_offset.y(), 0.0, "m",
+       "Initial target y offset from the midpoint between the tip-sphere centres (Table 2: 0)");
+  init("init.target.theta", c.target_angle, 0.0, "rad", "Initial target angle");
+  init("init.target.vx", c.target_velocity.x(), 0.0, "m/s", "Initial target velocity along x");
+  init("init.target.vy", c.target_velocity.y(), 0.0, "m/s", "Initial target velocity along y");
+  init("init.target.omega", c.target_spin, table2.target_spin, "rad/s", "Initial spin omega_t of the target (Table 2)");
+}
+
 void DualArmPlant::declare_body(const std::string& prefix, BodyOutputs& b, const std::string& what) {
   output(prefix + ".x", b.x, "m", "Position x of " + what);
   output(prefix + ".y", b.y, "m", "Position y of " + what);
@@ -131,14 +168,7 @@ plant::IntegratorSettings DualArmPlant::settings() const {
   return s;
 }
 
-plant::PlantState DualArmPlant::initial_state() const {
-  plant::PlantState s = plant::paper_initial_state(params_, target_spin_, approach_speed_);
-  s.q[plant::index::target_x] += target_dx_;
-  s.q[plant::index::target_y] += target_dy_;
-  s.qdot[plant::index::target_x] += target_vx_;
-  s.qdot[plant::index::target_y] += target_vy_;
-  return s;
-}
+plant::PlantState DualArmPlant::initial_state() const { return plant::initial_state(params_, init_); }
 
 void DualArmPlant::publish(const plant::RobotModel& model, const plant::PlantState& s,
                            const plant::RobotKinematics& kin) {
@@ -252,7 +282,7 @@ void DualArmPlant::restore_internal_state() {
   snap.inputs.target_wrench.force = {internal_.target_wrench[0], internal_.target_wrench[1]};
   snap.inputs.target_wrench.moment = internal_.target_wrench[2];
   snap.next_step_hint = internal_.next_step_hint;
-  integrator_->restore(snap);  // re-initialises the solver (NOTES.md §6)
+  integrator_->restore(snap);  // re-initialises the solver (docs/MODEL.md §6)
 }
 
 }  // namespace dualcap::fmus

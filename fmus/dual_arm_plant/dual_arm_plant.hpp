@@ -50,6 +50,7 @@ class DualArmPlant final : public RobotUnit {
     double next_step_hint = 0.0;
   };
 
+  void declare_initial_conditions();
   void declare_body(const std::string& prefix, BodyOutputs& b, const std::string& what);
   plant::IntegratorSettings settings() const;
   plant::PlantState initial_state() const;
@@ -61,7 +62,7 @@ class DualArmPlant final : public RobotUnit {
 
   // Variables
   plant::PlantParameters params_;
-  double approach_speed_ = 0, target_spin_ = 0, target_dx_ = 0, target_dy_ = 0, target_vx_ = 0, target_vy_ = 0;
+  plant::InitialConditions init_;
   int method_ = 0, max_steps_ = 0, order_ = 0;
   double rtol_ = 0, atol_ = 0;
   plant::PlantInputs inputs_;

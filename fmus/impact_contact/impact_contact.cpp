@@ -10,7 +10,7 @@ using fmu::Variability;
 
 namespace {
 
-// Table 2 geometry (NOTES.md §2) as input start values, so the unit alone starts apart.
+// Table 2 geometry (docs/MODEL.md §2) as input start values, so the unit alone starts apart.
 constexpr double kTipX = 0.2452, kTipY = 0.3365;
 
 }  // namespace
@@ -35,7 +35,7 @@ ImpactContact::ImpactContact()
   parameter("contact.target_radius", target_radius_, d.target_radius, "m", "Radius r_t of the target")
       .check(Check::positive).library_field("ContactParameters.target_radius");
   parameter("contact.normal_law", normal_law_, static_cast<int>(d.normal_law),
-            "0: F_n = max(0, k delta + c delta_dot) (clamped, NOTES.md §3); 1: Eq. (3) as printed")
+            "0: F_n = max(0, k delta + c delta_dot) (clamped, docs/MODEL.md §3); 1: Eq. (3) as printed")
       .min(0).max(1).library_field("ContactParameters.normal_law");
   parameter("contact.friction_regularisation", regularisation_, d.friction_regularisation, "m/s",
             "> 0 replaces sgn(v) by tanh(v / this) in the friction law; 0 follows the paper")

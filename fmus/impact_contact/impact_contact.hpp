@@ -1,6 +1,6 @@
 // ImpactContact: the contact library (Eqs. 2-9, target-base distance) as an FMI 2.0
 // Co-Simulation unit. Discrete-time: each fmi2DoStep samples the inputs set before it and
-// holds the resulting wrenches over the step (NOTES.md §6); the unit has no other state.
+// holds the resulting wrenches over the step (docs/MODEL.md §6); the unit has no other state.
 #pragma once
 
 #include <array>

@@ -27,8 +27,8 @@ class Trajectory:
         self.summary = dp.read_json(os.path.join(directory, "summary.json"))
         self.case = dp.read_json(os.path.join(directory, "case.json"))
         parameters = self.case["parameters"]
-        self.tip_radius = parameters["plant.tip_radius"]
-        self.target_radius = parameters["target.radius"]
+        self.tip_radius = parameters["plant.tip.radius"]
+        self.target_radius = parameters["plant.target.radius"]
         self.time = self.c["time"]
 
     def __len__(self):
@@ -65,8 +65,8 @@ class Trajectory:
 def title_of(tr):
     s, case = tr.summary, tr.case
     p = case["parameters"]
-    return (f"Case {case['case']}: $\\theta_h$ = {p['control.tracking_angle']:g} deg, $K_h$ = {p['control.speed_ratio']:g}, "
-            f"$V_h$ = {p['control.approach_speed']:g} m/s -- {s['outcome']} at t = {s['decided_time']:.3f} s "
+    return (f"Case {case['case']}: $\\theta_h$ = {p['controller.control.tracking_angle']:g} deg, $K_h$ = {p['controller.control.speed_ratio']:g}, "
+            f"$V_h$ = {p['V_h']:g} m/s -- {s['outcome']} at t = {s['decided_time']:.3f} s "
             f"(engine {case['engine']})")
 
 

@@ -16,9 +16,9 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import dualcap_plot as dp  # noqa: E402
 
-THETA = "control.tracking_angle"
-GAIN = "control.speed_ratio"
-SPEED = "control.approach_speed"
+THETA = "controller.control.tracking_angle"
+GAIN = "controller.control.speed_ratio"
+SPEED = "V_h"
 
 
 def parameter_columns(header):

@@ -501,7 +501,7 @@ std::vector<Unknown> Parser::parse_unknowns(const XMLElement& list, std::size_t 
   return unknowns;
 }
 
-// Complete and consistent, as importers require (NOTES.md section 6): every output listed in
+// Complete and consistent, as importers require (docs/MODEL.md §6): every output listed in
 // Outputs, every derivative in Derivatives refers to a state, and everything that is computed
 // during initialization listed in InitialUnknowns.
 void Parser::check_model_structure(const ModelDescription& model, const XMLElement& structure) const {

@@ -25,7 +25,7 @@ void evaluate_chain(const PlantParameters& params, const RobotVector& q, const R
     out.joint[0] = chain.base + shoulder_offset;
     out.joint_bias[0] = -theta_rate * theta_rate * shoulder_offset;
 
-    // NOTES.md §2: absolute direction of link j = 90 deg + theta + sum_{i<=j} phi_i.
+    // docs/MODEL.md §2: absolute direction of link j = 90 deg + theta + sum_{i<=j} phi_i.
     double alpha = std::numbers::pi / 2 + chain.theta;
     double alpha_rate = theta_rate;
     for (int j = 0; j < kLinksPerArm; ++j) {

@@ -1,20 +1,15 @@
-// Internal: the one wording of a rejected parameter, "<field> must be <rule> (got <value>)",
-// with the value in its shortest round-trip form.
+// Internal: the one way the plant library rejects a value (dualcap::FieldError).
 #pragma once
 
-#include <charconv>
-#include <stdexcept>
 #include <string>
 #include <string_view>
+
+#include "dualcap/field_error.hpp"
 
 namespace dualcap::plant::detail {
 
 [[noreturn]] inline void reject_field(std::string_view field, std::string_view rule, double value) {
-  char digits[32];
-  const auto end = std::to_chars(digits, digits + sizeof digits, value).ptr;
-  std::string text(field);
-  text.append(" must be ").append(rule).append(" (got ").append(digits, end).append(")");
-  throw std::invalid_argument(text);
+  throw FieldError(std::string(field), std::string(rule), value);
 }
 
 }  // namespace dualcap::plant::detail

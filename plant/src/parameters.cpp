@@ -19,7 +19,7 @@ void require_finite(const std::string& field, double value) {
 }
 
 LinkParameters link(double mass, double inertia, double length) {
-  return {mass, inertia, length, 0.5};  // NOTES.md §1.6: centres of mass at mid-length
+  return {mass, inertia, length, 0.5};  // docs/MODEL.md §1.6: centres of mass at mid-length
 }
 
 }  // namespace
@@ -27,16 +27,16 @@ LinkParameters link(double mass, double inertia, double length) {
 PlantParameters PlantParameters::paper() {
   PlantParameters p;
   p.base = {7.695, 0.09783, 0.32, 0.22};
-  // Shoulders at the base's front corners (NOTES.md §2).
+  // Shoulders at the base's front corners (docs/MODEL.md §2).
   p.arms[0].shoulder = {-0.16, 0.11};
   p.arms[1].shoulder = {+0.16, 0.11};
   for (auto& arm : p.arms) {
-    // Table 1; link 3 of arm 2 printed as 0.06109 m, mirror of arm 1 (NOTES.md §1.4).
+    // Table 1; link 3 of arm 2 printed as 0.06109 m, mirror of arm 1 (docs/MODEL.md §1.4).
     arm.links = {link(0.570, 0.001777, 0.1910), link(0.570, 0.001777, 0.1910),
                  link(0.560, 0.006761, 0.0619)};
   }
   p.tip_radius = 0.1;                 // d = 0.2 m (Sec. 5.1)
-  p.target = {3.550, 0.003583, 0.1};  // Table 1 inertia kept (NOTES.md §1.5)
+  p.target = {3.550, 0.003583, 0.1};  // Table 1 inertia kept (docs/MODEL.md §1.5)
   return p;
 }
 

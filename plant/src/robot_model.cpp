@@ -113,7 +113,7 @@ void RobotModel::evaluate(const RobotVector& q, const RobotVector& qdot,
 RobotVector RobotModel::forward_dynamics(const RobotKinematics& kin,
                                          const JointVector& joint_torque,
                                          const std::array<Wrench2, kArms>& tip_wrench) const {
-  // Eq. (1) with the errata of NOTES.md §1.1: H qddot + c = [0; tau] + sum_k J_tip^kT [f; n].
+  // Eq. (1) with the errata of docs/MODEL.md §1.1: H qddot + c = [0; tau] + sum_k J_tip^kT [f; n].
   RobotVector generalized_force = RobotVector::Zero();
   generalized_force.tail<kArmDof>() = joint_torque;
   for (int k = 0; k < kArms; ++k) {

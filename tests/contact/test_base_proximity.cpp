@@ -14,7 +14,7 @@ constexpr double r_t = 0.1;
 const BaseGeometry base;  // 0.32 m x 0.22 m: half extents 0.16, 0.11
 
 TEST(BaseProximity, InitialConfigurationFromNotes) {
-  // NOTES.md §2: target at (0, 0.3365) is 0.1265 m from the base front face (surface to surface).
+  // docs/MODEL.md §2: target at (0, 0.3365) is 0.1265 m from the base front face (surface to surface).
   EXPECT_NEAR(target_base_distance(base, Vec2::Zero(), 0.0, Vec2(0.0, 0.3365), r_t), 0.1265, 1e-12);
 }
 

@@ -1,5 +1,5 @@
 // Impacts integrated in time: restitution and duration against the closed-form clamped
-// spring-damper (and NOTES.md §3), spin change by friction, momentum conservation.
+// spring-damper (and docs/MODEL.md §3), spin change by friction, momentum conservation.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -99,8 +99,8 @@ MeasuredImpact simulate_head_on(const ContactParameters& p, const RigidBody& tip
 struct HeadOnCase {
   const char* name;
   double effective_mass;
-  double notes_duration;     // NOTES.md §3
-  double notes_restitution;  // NOTES.md §3
+  double notes_duration;     // docs/MODEL.md §3
+  double notes_restitution;  // docs/MODEL.md §3
 };
 
 void PrintTo(const HeadOnCase& c, std::ostream* os) { *os << c.name; }
@@ -126,7 +126,7 @@ TEST_P(HeadOnImpact, MatchesClosedFormAndNotes) {
     EXPECT_NEAR(m.restitution, ref.restitution, 1e-3 * ref.restitution);
     EXPECT_NEAR(m.force_duration, ref.force_duration, 1e-3 * ref.force_duration);
     EXPECT_NEAR(m.overlap_duration, ref.overlap_duration, 1e-3 * ref.overlap_duration);
-    // NOTES.md quotes the time during which the force acts.
+    // docs/MODEL.md §3 quotes the time during which the force acts.
     EXPECT_NEAR(m.restitution, c.notes_restitution, 0.05 * c.notes_restitution);
     EXPECT_NEAR(m.force_duration, c.notes_duration, 0.05 * c.notes_duration);
     std::printf("[ measured ] m_eff %.2f kg, v %.2f m/s: e %.4f (closed form %.4f), force %.4f s "

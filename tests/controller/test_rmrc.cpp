@@ -1,4 +1,4 @@
-// Resolved motion rate control (NOTES.md §4): the joint-rate command, applied with the robot's
+// Resolved motion rate control (docs/MODEL.md §4): the joint-rate command, applied with the robot's
 // momentum conserved, moves the hands at the commanded twist (Eqs. 23-26), drift included.
 #include <gtest/gtest.h>
 

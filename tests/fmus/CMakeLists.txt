@@ -19,7 +19,7 @@ target_link_libraries(dualcap_test_importer PUBLIC dualcap_fmu_framework libzip:
                       tinyxml2::tinyxml2 ${CMAKE_DL_LIBS} Threads::Threads)
 get_target_property(_toy_fmu ToyOscillator_fmu DUALCAP_FMU_FILE)
 target_compile_definitions(dualcap_test_importer PUBLIC
-  DUALCAP_FMI2_XSD="${DUALCAP_SCHEMA_DIR}/fmi2/fmi2ModelDescription.xsd"
+  DUALCAP_SCHEMA_DIR_DEFAULT="${DUALCAP_SCHEMA_DIR}"
   DUALCAP_TOY_FMU="${_toy_fmu}")
 
 dualcap_add_test(fmus_layer

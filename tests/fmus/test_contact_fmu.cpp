@@ -148,7 +148,7 @@ TEST(ContactFmu, HeadOnImpactByHand) {
   const double moment_about_origin = s.real("tip1.mz") + (-0.19) * s.real("tip1.fy") - 0.0 * s.real("tip1.fx") +
                                      s.real("target.mz");
   EXPECT_NEAR(moment_about_origin, 0.0, 1e-12);
-  // Table 2: the target 0.1265 m in front of the base face (NOTES.md §2).
+  // Table 2: the target 0.1265 m in front of the base face (docs/MODEL.md §2).
   set_body(s, "target", {{0.0, 0.3365}, 0.0, {0.0, 0.0}, 3.0});
   ASSERT_EQ(s.step(kStep, kStep), fmi2OK);
   EXPECT_NEAR(s.real("base_distance"), 0.3365 - 0.11 - 0.1, 1e-12);

@@ -86,20 +86,16 @@ TEST(LayerDeclarations, ToyGuidIsTheOneInItsDescription) {
   EXPECT_EQ(fmu::model_guid(toy), fmu.md().guid);
 }
 
-TEST(LayerDeclarations, LibraryMessagesNameTheFmiVariable) {
+TEST(LayerDeclarations, LibraryErrorsNameTheFmiVariableByTheirField) {
   const Declared m(Declared::Variant::good);
-  EXPECT_EQ(fmu::describe_invalid_parameter(m, "arms[1].links[2].mass must be finite and > 0 (got -1)"),
+  EXPECT_EQ(fmu::describe_invalid_parameter(m, FieldError("arms[1].links[2].mass", "finite and > 0", -1)),
             "invalid parameter arm2.link3.mass = 0.2: arms[1].links[2].mass must be finite and > 0 (got -1)");
-  EXPECT_EQ(fmu::describe_invalid_parameter(m, "target.mass must be > 0"),
-            "invalid parameter target.mass = 3.55: target.mass must be > 0");
-  // Not a field we know: the library's words, unchanged; a field named later in the text is
-  // not the subject ("the base.mass ..." is not about base.mass).
-  EXPECT_EQ(fmu::describe_invalid_parameter(m, "solver diverged"), "invalid parameter: solver diverged");
-  EXPECT_EQ(fmu::describe_invalid_parameter(m, "order must suit the base.mass model"),
-            "invalid parameter: order must suit the base.mass model");
-  // A field that only starts like ours is another field.
-  EXPECT_EQ(fmu::describe_invalid_parameter(m, "target.mass_ratio must be > 0"),
-            "invalid parameter: target.mass_ratio must be > 0");
+  EXPECT_EQ(fmu::describe_invalid_parameter(m, FieldError("target.mass", "> 0", 0)),
+            "invalid parameter target.mass = 3.55: target.mass must be > 0 (got 0)");
+  // A field no variable declares: the library's words, unchanged. The field is matched whole
+  // ("target.mass_ratio" is another field than "target.mass").
+  EXPECT_EQ(fmu::describe_invalid_parameter(m, FieldError("target.mass_ratio", "> 0", 0)),
+            "invalid parameter: target.mass_ratio must be > 0 (got 0)");
 }
 
 TEST(LayerDeclarations, FileUris) {

@@ -7,6 +7,7 @@
 
 #include "checks.hpp"
 #include "importer.hpp"
+#include "schema_dir.hpp"
 
 namespace dualcap::test {
 namespace {
@@ -19,7 +20,10 @@ std::string join(const std::vector<std::string>& v) {
 
 TEST(LayerDescription, ValidatesAgainstTheFmi2Schema) {
   const LoadedFmu fmu(DUALCAP_TOY_FMU);
-  const auto r = run_command("xmllint --noout --schema '" DUALCAP_FMI2_XSD "' '" +
+  const auto xsd = schema_file("fmi2/fmi2ModelDescription.xsd");
+  if (!xsd) GTEST_SKIP() << kSchemaSkipMessage;
+  ASSERT_TRUE(std::filesystem::exists(*xsd)) << "DUALCAP_SCHEMA_DIR has no " << *xsd;
+  const auto r = run_command("xmllint --noout --schema '" + xsd->string() + "' '" +
                              (fmu.root() / "modelDescription.xml").string() + "'");
   EXPECT_EQ(r.exit_code, 0) << r.output;
 }

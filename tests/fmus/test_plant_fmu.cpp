@@ -29,7 +29,7 @@ void set_torques(Slave& s) {
   }
 }
 
-// Tip-sphere centres from the joint outputs by NOTES.md §2, independently of the library:
+// Tip-sphere centres from the joint outputs by docs/MODEL.md §2, independently of the library:
 // link j of an arm points at 90 deg + theta_b + sum_{i<=j} phi_i.
 std::array<Vec2, 2> tips_from_joints(const Slave& s) {
   const PlantParameters p = PlantParameters::paper();
@@ -103,7 +103,7 @@ TEST(PlantFmu, InitialStateIsTable2) {
   ASSERT_EQ(s.setup(), fmi2OK);
   ASSERT_EQ(s.enter_init(), fmi2OK);
   ASSERT_EQ(s.set("init.approach_speed", 0.0), fmi2OK);
-  // NOTES.md §2: tips at (-+0.2452, 0.3365), the target between them spinning at 3 rad/s.
+  // docs/MODEL.md §2: tips at (-+0.2452, 0.3365), the target between them spinning at 3 rad/s.
   EXPECT_NEAR(s.real("tip1.x"), -0.2452, 1e-4);
   EXPECT_NEAR(s.real("tip1.y"), 0.3365, 1e-4);
   EXPECT_NEAR(s.real("tip2.x"), 0.2452, 1e-4);
@@ -146,7 +146,7 @@ TEST(PlantFmu, JointTorquesConserveMomentumAndTheTargetFloatsFree) {
   Slave s(fmu, "plant");
   ASSERT_EQ(s.setup(), fmi2OK);
   ASSERT_EQ(s.enter_init(), fmi2OK);
-  ASSERT_EQ(s.set("init.target_vx", 0.03), fmi2OK);
+  ASSERT_EQ(s.set("init.target.vx", 0.03), fmi2OK);
   set_torques(s);
   ASSERT_EQ(s.exit_init(), fmi2OK);
   const double px0 = s.real("robot.px"), py0 = s.real("robot.py"), l0 = s.real("robot.L");
@@ -163,6 +163,56 @@ TEST(PlantFmu, JointTorquesConserveMomentumAndTheTargetFloatsFree) {
   EXPECT_NEAR(s.real("target.theta"), th0 + 3.0 * t, 1e-10);
   EXPECT_NEAR(s.real("target.energy"), 0.5 * 3.55 * 0.03 * 0.03 + 0.5 * 0.003583 * 9.0, 1e-12);
   EXPECT_NEAR(s.real("target.px"), 3.55 * 0.03, 1e-12);
+}
+
+// The whole initial state is parameters: each value set through the FMU is the output at t = 0.
+TEST(PlantFmu, EveryInitialStateParameterIsTheOutputAtTimeZero) {
+  const LoadedFmu fmu(DUALCAP_PLANT_FMU);
+  Slave s(fmu, "plant");
+  ASSERT_EQ(s.setup(), fmi2OK);
+  ASSERT_EQ(s.enter_init(), fmi2OK);
+  // Explicit rates need the approach speed off (it would derive them).
+  ASSERT_EQ(s.set("init.approach_speed", 0.0), fmi2OK);
+  struct Given {
+    std::string parameter, output;
+    double value;
+  };
+  std::vector<Given> given{{"init.base.x", "base.x", 0.011},      {"init.base.y", "base.y", -0.012},
+                           {"init.base.theta", "base.theta", 0.05}, {"init.base.vx", "base.vx", 0.004},
+                           {"init.base.vy", "base.vy", -0.003},   {"init.base.omega", "base.omega", 0.02},
+                           {"init.target.theta", "target.theta", 0.7}, {"init.target.vx", "target.vx", 0.015},
+                           {"init.target.vy", "target.vy", -0.025}, {"init.target.omega", "target.omega", -1.25}};
+  for (int k = 0; k < 2; ++k) {
+    for (int j = 0; j < 3; ++j) {
+      const double q = (k == 0 ? 1.0 : -1.0) * (0.3 + 0.25 * j);
+      given.push_back({"init." + arm_name(k, "q", j), arm_name(k, "q", j), q});
+      given.push_back({"init." + arm_name(k, "qd", j), arm_name(k, "qd", j), 0.01 * (j + 1) * (k == 0 ? 1 : -2)});
+    }
+  }
+  for (const Given& g : given) ASSERT_EQ(s.set(g.parameter, g.value), fmi2OK) << g.parameter;
+  ASSERT_EQ(s.set("init.target.dx", 0.004), fmi2OK);
+  ASSERT_EQ(s.set("init.target.dy", -0.006), fmi2OK);
+  ASSERT_EQ(s.exit_init(), fmi2OK);
+  for (const Given& g : given) EXPECT_EQ(s.real(g.output), g.value) << g.output;
+  // The target offsets are from the midpoint between the tip-sphere centres at that pose.
+  EXPECT_NEAR(s.real("target.x"), 0.5 * (s.real("tip1.x") + s.real("tip2.x")) + 0.004, 1e-15);
+  EXPECT_NEAR(s.real("target.y"), 0.5 * (s.real("tip1.y") + s.real("tip2.y")) - 0.006, 1e-15);
+  // And the tips are where those joint angles and that base pose put them.
+  const auto tips = tips_from_joints(s);
+  EXPECT_NEAR(s.real("tip1.x"), tips[0].x(), 1e-14);
+  EXPECT_NEAR(s.real("tip2.y"), tips[1].y(), 1e-14);
+}
+
+TEST(PlantFmu, ExplicitRatesWithAnApproachSpeedAreRefusedNamingTheVariable) {
+  const LoadedFmu fmu(DUALCAP_PLANT_FMU);
+  LogCapture log;
+  Slave s(fmu, "plant", &log);
+  ASSERT_EQ(s.setup(), fmi2OK);
+  ASSERT_EQ(s.enter_init(), fmi2OK);
+  ASSERT_EQ(s.set("init.arm2.qd[2]", 0.1), fmi2OK);  // init.approach_speed keeps its 0.25
+  EXPECT_EQ(s.exit_init(), fmi2Error);
+  EXPECT_TRUE(log.contains("invalid parameter init.arm2.qd[2] = 0.1: init.arm2.qd[2] must be 0 while "
+                           "init.approach_speed is not 0"));
 }
 
 TEST(PlantFmu, WrenchInputsDeliverTheirImpulse) {

@@ -1,4 +1,4 @@
-// The three FMUs coupled the way NOTES.md §6 prescribes (Gauss-Seidel: contact, controller,
+// The three FMUs coupled the way docs/MODEL.md §6 prescribes (Gauss-Seidel: contact, controller,
 // plant), by our own test importer: through the first impacts, momentum is conserved and the
 // geometry is that of Table 2.
 #include <gtest/gtest.h>
@@ -43,7 +43,7 @@ TEST(CoupledUnits, GaussSeidelThroughTheFirstImpactsConservesMomentum) {
     for (const std::string n : {"base.x", "base.y", "base.theta"}) copy(plant, contact, n);
     ASSERT_EQ(contact.step(t, kStep), fmi2OK);
     if (first) {
-      // Table 2 (NOTES.md §2): target 0.1265 m in front of the base face.
+      // Table 2 (docs/MODEL.md §2): target 0.1265 m in front of the base face.
       EXPECT_NEAR(contact.real("base_distance"), 0.1265, 2e-4);
       first = false;
     }
@@ -83,7 +83,7 @@ TEST(CoupledUnits, GaussSeidelThroughTheFirstImpactsConservesMomentum) {
             << " N, max |dp| " << max_dp << " kg m/s, max |dL| " << max_dl << " kg m^2/s, impacts "
             << controller.integer("impacts1") << "/" << controller.integer("impacts2") << ", phase "
             << controller.integer("phase") << "\n";
-  // NOTES.md §2: first contact at 0.181 s for V_h = 0.25 m/s (sampled: within a few steps).
+  // docs/MODEL.md §2: first contact at 0.181 s for V_h = 0.25 m/s (sampled: within a few steps).
   EXPECT_NEAR(first_contact, 0.181, 0.01);
   EXPECT_GT(max_force, 1.0);
   // Equal and opposite forces held over the same step: linear momentum is conserved to the

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "checks.hpp"
+#include "schema_dir.hpp"
 #include "units.hpp"
 
 namespace dualcap::test {
@@ -66,9 +67,14 @@ Expected expected_variables(const std::string& unit) {
     append(e.outputs, {"robot.px", "robot.py", "robot.L", "target.px", "target.py", "target.L",
                        "robot.energy", "target.energy"});
     e.parameters = robot_parameters(true);
-    append(e.parameters, {"init.approach_speed", "init.target_spin", "init.target_dx", "init.target_dy",
-                          "init.target_vx", "init.target_vy",
-                          "solver.method", "solver.rtol", "solver.atol"});
+    append(e.parameters, {"init.approach_speed", "init.base.x", "init.base.y", "init.base.theta", "init.base.vx",
+                          "init.base.vy", "init.base.omega", "init.target.dx", "init.target.dy", "init.target.theta",
+                          "init.target.vx", "init.target.vy", "init.target.omega", "solver.method", "solver.rtol",
+                          "solver.atol"});
+    for (const std::string a : {"init.arm1", "init.arm2"}) {
+      append(e.parameters, indexed3(a + ".q"));
+      append(e.parameters, indexed3(a + ".qd"));
+    }
   } else if (unit == "ImpactContact") {
     append(e.inputs, body("tip1"));
     append(e.inputs, body("tip2"));
@@ -107,7 +113,10 @@ class UnitDescription : public ::testing::TestWithParam<UnitCase> {};
 
 TEST_P(UnitDescription, ValidatesAgainstTheFmi2Schema) {
   const LoadedFmu fmu(GetParam().fmu);
-  const auto r = run_command("xmllint --noout --schema '" DUALCAP_FMI2_XSD "' '" +
+  const auto xsd = schema_file("fmi2/fmi2ModelDescription.xsd");
+  if (!xsd) GTEST_SKIP() << kSchemaSkipMessage;
+  ASSERT_TRUE(std::filesystem::exists(*xsd)) << "DUALCAP_SCHEMA_DIR has no " << *xsd;
+  const auto r = run_command("xmllint --noout --schema '" + xsd->string() + "' '" +
                              (fmu.root() / "modelDescription.xml").string() + "'");
   EXPECT_EQ(r.exit_code, 0) << r.output;
 }

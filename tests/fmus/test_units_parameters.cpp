@@ -49,7 +49,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadParameter{DUALCAP_PLANT_FMU, "target.radius", -0.1, false, "invalid parameter target.radius = -0.1"},
         BadParameter{DUALCAP_PLANT_FMU, "tip.radius", 0.0, false, "invalid parameter tip.radius = 0"},
         BadParameter{DUALCAP_PLANT_FMU, "arm1.link3.com_ratio", 1.5, false, "invalid parameter arm1.link3.com_ratio = 1.5: is above its max"},
-        BadParameter{DUALCAP_PLANT_FMU, "init.target_spin", INFINITY, false, "invalid parameter init.target_spin = inf"},
+        BadParameter{DUALCAP_PLANT_FMU, "init.target.omega", INFINITY, false, "invalid parameter init.target.omega = inf"},
+        BadParameter{DUALCAP_PLANT_FMU, "init.arm1.q[2]", NAN, false, "invalid parameter init.arm1.q[2] = nan"},
+        BadParameter{DUALCAP_PLANT_FMU, "init.base.theta", -INFINITY, false, "invalid parameter init.base.theta = -inf"},
         BadParameter{DUALCAP_PLANT_FMU, "solver.method", 5, true, "invalid parameter solver.method = 5: is outside its min..max"},
         // Only the plant library knows which orders ERK offers: its message, under our name.
         BadParameter{DUALCAP_PLANT_FMU, "solver.order", 7, true, "invalid parameter solver.order = 7: order must be"},

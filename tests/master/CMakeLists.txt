@@ -76,17 +76,8 @@ target_compile_definitions(master_tests PRIVATE
   DAHLQUIST_NO_DO_STEP_BINARY="$<TARGET_FILE:test_fmu_dahlquist_no_do_step>")
 
 # The hand-written modelDescription.xml of every test FMU is valid against the FMI 2.0.5 XSD.
-find_program(XMLLINT xmllint)
-if(XMLLINT)
-  add_test(NAME master.test_fmus_validate_against_fmi2_schema
-    COMMAND ${XMLLINT} --noout --schema ${DUALCAP_SCHEMA_DIR}/fmi2/fmi2ModelDescription.xsd
-      ${CMAKE_CURRENT_SOURCE_DIR}/test_fmus/dahlquist.xml
-      ${CMAKE_CURRENT_SOURCE_DIR}/test_fmus/bouncing_ball.xml
-      ${CMAKE_CURRENT_SOURCE_DIR}/test_fmus/feedthrough.xml
-      ${CMAKE_CURRENT_SOURCE_DIR}/test_fmus/discard.xml
-      ${CMAKE_CURRENT_SOURCE_DIR}/test_fmus/coupled_dahlquist.xml)
-  set_tests_properties(master.test_fmus_validate_against_fmi2_schema PROPERTIES LABELS master)
-else()  # a missing validator must not look like a pass
-  add_test(NAME master.test_fmus_validate_against_fmi2_schema COMMAND ${CMAKE_COMMAND} -E false)
-  message(WARNING "xmllint not found (Debian package libxml2-utils): the schema test will fail")
-endif()
+set(test_fmus ${CMAKE_CURRENT_SOURCE_DIR}/test_fmus)
+dualcap_add_schema_test(master.test_fmus_validate_against_fmi2_schema
+  SCHEMA fmi2/fmi2ModelDescription.xsd LABELS master
+  FILES ${test_fmus}/dahlquist.xml ${test_fmus}/bouncing_ball.xml ${test_fmus}/feedthrough.xml
+        ${test_fmus}/discard.xml ${test_fmus}/coupled_dahlquist.xml)

@@ -1,5 +1,5 @@
 // Test support: an independent, deliberately plain forward kinematics of the robot (positions
-// and angles only, straight from NOTES.md §2), and random states. The model under test is
+// and angles only, straight from docs/MODEL.md §2), and random states. The model under test is
 // checked against finite differences of these, never against its own jacobians.
 #pragma once
 

@@ -31,7 +31,7 @@ TEST(PaperInitialState, Table2PositionsAndTargetAtTheMidpoint) {
   model.evaluate(s.robot_q(), s.robot_qdot(), kin);
   EXPECT_NEAR(kin.tips[0].pose_twist.position.x(), -0.2452, 5e-5);
   EXPECT_NEAR(kin.tips[1].pose_twist.position.x(), 0.2452, 5e-5);
-  // NOTES.md §2: 0.0452 m from each tip sphere to the target surface.
+  // docs/MODEL.md §2: 0.0452 m from each tip sphere to the target surface.
   for (int k = 0; k < kArms; ++k) {
     const double gap = (kin.tips[k].pose_twist.position - s.target().position).norm() -
                        p.tip_radius - p.target.radius;

@@ -22,7 +22,7 @@ TEST(Kinematics, Table2TipCentresFaceEachOtherAcrossTheTarget) {
   RobotKinematics kin;
   model.evaluate(q, RobotVector::Zero(), kin);
 
-  // Hand calculation of NOTES.md §2: links of arm 1 at 168, 78, 0 deg from the shoulder.
+  // Hand calculation of docs/MODEL.md §2: links of arm 1 at 168, 78, 0 deg from the shoulder.
   const double x1 = -0.16 + 0.191 * std::cos(168 * kDeg) + 0.191 * std::cos(78 * kDeg) + 0.0619;
   const double y1 = 0.11 + 0.191 * std::sin(168 * kDeg) + 0.191 * std::sin(78 * kDeg);
   EXPECT_NEAR(kin.tips[0].pose_twist.position.x(), x1, 1e-14);

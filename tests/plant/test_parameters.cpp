@@ -26,12 +26,12 @@ TEST(PlantParameters, PaperValuesAreTable1WithErrata) {
     }
     EXPECT_DOUBLE_EQ(arm.links[2].mass, 0.560);
     EXPECT_DOUBLE_EQ(arm.links[2].inertia, 0.006761);
-    EXPECT_DOUBLE_EQ(arm.links[2].length, 0.0619);  // NOTES.md §1.4: both arms
+    EXPECT_DOUBLE_EQ(arm.links[2].length, 0.0619);  // docs/MODEL.md §1.4: both arms
     for (const LinkParameters& link : arm.links) EXPECT_DOUBLE_EQ(link.com_ratio, 0.5);
   }
   EXPECT_DOUBLE_EQ(p.tip_radius, 0.1);
   EXPECT_DOUBLE_EQ(p.target.mass, 3.550);
-  EXPECT_DOUBLE_EQ(p.target.inertia, 0.003583);  // NOTES.md §1.5: the table value, not a disc
+  EXPECT_DOUBLE_EQ(p.target.inertia, 0.003583);  // docs/MODEL.md §1.5: the table value, not a disc
   EXPECT_DOUBLE_EQ(p.target.radius, 0.1);
   EXPECT_NO_THROW(p.validate());
 }

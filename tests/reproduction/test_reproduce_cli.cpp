@@ -17,9 +17,9 @@ namespace support = dualcap::sweep::support;
 namespace {
 
 constexpr const char* kCaseGrid =
-    "control.tracking_angle = 80, 75, 65\n"
-    "control.speed_ratio = 13, 1, 7\n"
-    "control.approach_speed = 0.05, 0.1, 0.25\n";
+    "controller.control.tracking_angle = 80, 75, 65\n"
+    "controller.control.speed_ratio = 13, 1, 7\n"
+    "V_h = 0.05, 0.1, 0.25\n";
 
 support::ProcessResult run_dualcap(const std::vector<std::string>& arguments, const std::filesystem::path& cwd) {
   return support::run_process(DUALCAP_EXE, arguments, cwd);

@@ -29,8 +29,8 @@ TEST(Variants, EveryAssignmentIsAValidParameterOfTheTable) {
     EXPECT_NO_THROW(spec.validate()) << v.name;
     for (const std::string& a : v.assignments) {
       // The paper's grid varies theta_h, K_h and V_h: a variant may not fix them.
-      EXPECT_FALSE(a.starts_with("control.tracking_angle") || a.starts_with("control.speed_ratio") ||
-                   a.starts_with("control.approach_speed"))
+      EXPECT_FALSE(a.starts_with("controller.control.tracking_angle") || a.starts_with("controller.control.speed_ratio") ||
+                   a.starts_with("V_h"))
           << v.name << ": " << a;
     }
   }

@@ -67,7 +67,7 @@ class SweepInterrupt : public ::testing::TestWithParam<int> {
   std::filesystem::path out() const { return work_.path() / "out"; }
   std::filesystem::path hang_grid() {
     const auto file = work_.path() / "hang.grid";
-    testing_support::write_text(file, "contact.friction = 0.668, 0.668, 0.1\n");  // CrashingContact hangs at 0.668
+    testing_support::write_text(file, "contact.contact.friction = 0.668, 0.668, 0.1\n");  // CrashingContact hangs at 0.668
     return file;
   }
 
@@ -125,7 +125,7 @@ INSTANTIATE_TEST_SUITE_P(Signals, SweepInterrupt, ::testing::Values(SIGINT, SIGT
 TEST(SweepInterruptKill, ChildrenDieWithASigkilledParent) {
   testing_support::ScratchDir tmp("kill-tmp"), capture("kill-capture"), work("kill-work");
   const auto grid = work.path() / "hang.grid";
-  testing_support::write_text(grid, "contact.friction = 0.668, 0.668\n");
+  testing_support::write_text(grid, "contact.contact.friction = 0.668, 0.668\n");
   const int pid = testing_support::start_dualcap({"sweep", "--isolate", "--jobs", "2", "--system", DUALCAP_CRASH_SYSTEM, "--grid",
                                                   grid.string(), "--no-figures", "--progress", "none", "--out",
                                                   (work.path() / "out").string()},

@@ -16,8 +16,8 @@ using support::ScratchDir;
 namespace {
 
 // CrashingContact's contact.friction values (crashing_contact.hpp).
-constexpr const char* kCrashGrid = "contact.friction = 0.1, 0.666, 0.667, 0.2\n";  // run 1 SIGSEGV, run 2 SIGABRT
-constexpr const char* kHealthyGrid = "contact.friction = 0.1, 0.2\n";             // runs 0 and 3 of kCrashGrid
+constexpr const char* kCrashGrid = "contact.contact.friction = 0.1, 0.666, 0.667, 0.2\n";  // run 1 SIGSEGV, run 2 SIGABRT
+constexpr const char* kHealthyGrid = "contact.contact.friction = 0.1, 0.2\n";             // runs 0 and 3 of kCrashGrid
 
 class SweepIsolation : public ::testing::Test {
  protected:
@@ -52,7 +52,7 @@ class SweepIsolation : public ::testing::Test {
 
   ScratchDir work_{"isolate"};
   ScratchDir tmp_{"isolate-tmp"};
-  const std::vector<std::string> short_runs_{"--set", "end_time=0.3"};
+  const std::vector<std::string> short_runs_{"--set", "run.end_time=0.3"};
 };
 
 TEST_F(SweepIsolation, CrashingRunsFailAloneAndTheOthersMatchTheUnisolatedSweep) {
@@ -102,7 +102,7 @@ TEST_F(SweepIsolation, HealthyRunsGiveTheSameTableWithAndWithoutIsolateOnBothEng
   const std::string small = grid("small.grid", support::kSmallGrid);
   for (const char* engine : {"fmu", "direct"}) {
     for (const bool isolate : {false, true}) {
-      std::vector<std::string> args{"--engine", engine, "--jobs", "2", "--grid", small, "--set", "end_time=0.3", "--out",
+      std::vector<std::string> args{"--engine", engine, "--jobs", "2", "--grid", small, "--set", "run.end_time=0.3", "--out",
                                     std::string(engine) + (isolate ? "-isolated" : "-threads")};
       if (isolate) args.emplace_back("--isolate");
       const auto r = sweep(args);
@@ -116,7 +116,7 @@ TEST_F(SweepIsolation, HealthyRunsGiveTheSameTableWithAndWithoutIsolateOnBothEng
 
 TEST_F(SweepIsolation, AHangingChildIsKilledAfterTheTimeoutAndItsRunFails) {
   std::vector<std::string> args{"--isolate", "--child-timeout", "1", "--system", DUALCAP_CRASH_SYSTEM, "--grid",
-                                grid("hang.grid", "contact.friction = 0.668, 0.1\n"), "--out", "hang"};
+                                grid("hang.grid", "contact.contact.friction = 0.668, 0.1\n"), "--out", "hang"};
   args.insert(args.end(), short_runs_.begin(), short_runs_.end());
   const auto r = sweep(args);
   ASSERT_EQ(r.exit_code, 0) << r.err;

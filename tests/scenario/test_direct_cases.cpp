@@ -36,7 +36,7 @@ TEST(DirectCase3, ImpactsOnBothArmsReduceTheSpin) {
 }
 
 TEST(DirectCase3, FirstContactComesWhenTheGapIsClosedAtVh) {
-  // NOTES.md §2: 0.0452 m gap per hand closed at 0.25 m/s -> first contact at about 0.181 s.
+  // docs/MODEL.md §2: 0.0452 m gap per hand closed at 0.25 m/s -> first contact at about 0.181 s.
   const direct::Scenario scenario = direct::Scenario::paper(65.0, 7.0, 0.25);
   RunOptions options;
   options.rules.end_time = 0.5;

@@ -1,4 +1,4 @@
-// The outcome rules (NOTES.md §5) on crafted signal sequences.
+// The outcome rules (docs/MODEL.md §5) on crafted signal sequences.
 #include <gtest/gtest.h>
 
 #include <cmath>

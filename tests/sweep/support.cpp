@@ -72,7 +72,7 @@ SweepSettings small_sweep(const std::filesystem::path& out, unsigned jobs, const
   SweepSettings s;
   s.out_dir = out;
   s.base.options.rules.end_time = kSmallEndTime;
-  s.assignments = {"end_time=0.3"};
+  s.assignments = {"run.end_time=0.3"};
   s.design = std::make_shared<GridDesign>(parse_grid(grid, "small.grid"));
   s.engine = engine_factory(EngineKind::direct);
   s.jobs = jobs;

@@ -37,9 +37,9 @@ std::string without_wall_time(const std::string& table);
 // times out (first contact at 0.45 s) while V_h = 0.25 captures (0.18 s).
 constexpr const char* kSmallGrid =
     "# theta_h x K_h x V_h\n"
-    "control.tracking_angle = 65, 80\n"
-    "control.speed_ratio = 1:7:6\n"
-    "control.approach_speed = 0.1, 0.25   # m/s\n";
+    "controller.control.tracking_angle = 65, 80\n"
+    "controller.control.speed_ratio = 1:7:6\n"
+    "V_h = 0.1, 0.25   # m/s\n";
 constexpr double kSmallEndTime = 0.3;
 
 SweepSettings small_sweep(const std::filesystem::path& out, unsigned jobs, const std::string& grid = kSmallGrid);

@@ -58,7 +58,7 @@ TEST(CaseCommand, WritesTrajectorySummaryAndFigures) {
   const auto rows = support::lines_of(support::read_text(dir / "c3/trajectory.csv"));
   ASSERT_GT(rows.size(), 2u);
   EXPECT_EQ(rows[0].substr(0, 16), "\"time\",\"base.x\",");
-  EXPECT_NE(support::read_text(dir / "c3/case.json").find("\"control.speed_ratio\": 7,"), std::string::npos);
+  EXPECT_NE(support::read_text(dir / "c3/case.json").find("\"controller.control.speed_ratio\": 7,"), std::string::npos);
   if (!support::python_has_matplotlib()) GTEST_SKIP() << "/usr/bin/python3 has no matplotlib (python3-matplotlib)";
   EXPECT_TRUE(starts_with_bytes(dir / "c3/snapshots.png", kPng)) << r.err;
   EXPECT_TRUE(starts_with_bytes(dir / "c3/angular_velocity.png", kPng)) << r.err;
@@ -67,30 +67,30 @@ TEST(CaseCommand, WritesTrajectorySummaryAndFigures) {
 
 TEST(CaseCommand, SetChangesTheRunAndBadNamesAreRefusedWithTheList) {
   ScratchDir dir("case");
-  const auto r = run_dualcap({"case", "3", "--no-figures", "--set", "control.approach_speed=0.1", "--set", "end_time=0.3"},
+  const auto r = run_dualcap({"case", "3", "--no-figures", "--set", "V_h=0.1", "--set", "run.end_time=0.3"},
                          dir.path());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // V_h = 0.1 m/s closes the 0.0452 m gap at 0.45 s: no capture by 0.3 s.
   EXPECT_NE(support::read_text(dir / "case3/summary.json").find("\"outcome\": \"escape\""), std::string::npos);
   EXPECT_FALSE(std::filesystem::exists(dir / "case3/snapshots.png"));
 
-  const auto unknown = run_dualcap({"case", "3", "--set", "contact.stifness=1"}, dir.path());
+  const auto unknown = run_dualcap({"case", "3", "--set", "contact.contact.stifness=1"}, dir.path());
   EXPECT_EQ(unknown.exit_code, 2);
-  EXPECT_NE(unknown.err.find("unknown parameter \"contact.stifness\" (known: control.tracking_angle,"), std::string::npos)
+  EXPECT_NE(unknown.err.find("unknown parameter \"contact.contact.stifness\" (known: controller.control.tracking_angle,"), std::string::npos)
       << unknown.err;
-  const auto bad_value = run_dualcap({"case", "1", "--set", "contact.friction=lots"}, dir.path());
+  const auto bad_value = run_dualcap({"case", "1", "--set", "contact.contact.friction=lots"}, dir.path());
   EXPECT_EQ(bad_value.exit_code, 2);
-  EXPECT_EQ(bad_value.err, "dualcap case: error: contact.friction: \"lots\" is not a number\n");
+  EXPECT_EQ(bad_value.err, "dualcap case: error: contact.contact.friction: \"lots\" is not a number\n");
   EXPECT_EQ(run_dualcap({"case", "4"}, dir.path()).exit_code, 2);
   EXPECT_EQ(run_dualcap({"case"}, dir.path()).exit_code, 2);
   const auto list = run_dualcap({"case", "--list-parameters"}, dir.path());
   EXPECT_EQ(list.exit_code, 0);
-  EXPECT_NE(list.out.find("control.tracking_angle           deg        real     65"), std::string::npos) << list.out;
+  EXPECT_NE(list.out.find("controller.control.tracking_angle            deg        real     65"), std::string::npos) << list.out;
 }
 
 TEST(CaseCommand, WithoutPythonItSaysSoAndKeepsTheData) {
   ScratchDir dir("case");
-  const auto r = run_dualcap({"case", "2", "--set", "end_time=0.2"}, dir.path(), {{"DUALCAP_PYTHON", "/nonexistent/python3"}});
+  const auto r = run_dualcap({"case", "2", "--set", "run.end_time=0.2"}, dir.path(), {{"DUALCAP_PYTHON", "/nonexistent/python3"}});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("figures skipped: no Python interpreter at /nonexistent/python3"), std::string::npos) << r.err;
   EXPECT_TRUE(std::filesystem::exists(dir / "case2/trajectory.csv"));
@@ -100,14 +100,14 @@ TEST(CaseCommand, WithoutPythonItSaysSoAndKeepsTheData) {
 TEST(SweepCommand, SweepsAGridShardsItAndMergesTheShards) {
   ScratchDir dir("sweep-cli");
   support::write_text(dir / "small.grid", support::kSmallGrid);
-  const auto full = run_dualcap({"sweep", "--grid", "small.grid", "--set", "end_time=0.3", "--jobs", "2", "--out", "full"},
+  const auto full = run_dualcap({"sweep", "--grid", "small.grid", "--set", "run.end_time=0.3", "--jobs", "2", "--out", "full"},
                             dir.path());
   ASSERT_EQ(full.exit_code, 0) << full.err;
   EXPECT_NE(full.out.find("sweep: 8 of 8 runs in this invocation (0 failed)"), std::string::npos) << full.out;
   EXPECT_NE(full.err.find("sweep: done, 8 runs"), std::string::npos) << full.err;  // not a TTY: plain lines
   for (const char* shard : {"1/2", "2/2"}) {
     const std::string out = std::string("shard") + shard[0];
-    const auto r = run_dualcap({"sweep", "--grid", "small.grid", "--set", "end_time=0.3", "--shard", shard, "--out", out,
+    const auto r = run_dualcap({"sweep", "--grid", "small.grid", "--set", "run.end_time=0.3", "--shard", shard, "--out", out,
                             "--progress", "none"},
                            dir.path());
     ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -120,7 +120,7 @@ TEST(SweepCommand, SweepsAGridShardsItAndMergesTheShards) {
   const auto missing = run_dualcap({"merge", "m.csv", "shard1/sweep.csv"}, dir.path());
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("4 of 8 runs missing from the shards: 1, 3, 5, 7"), std::string::npos) << missing.err;
-  const auto again = run_dualcap({"sweep", "--grid", "small.grid", "--set", "end_time=0.3", "--out", "full"}, dir.path());
+  const auto again = run_dualcap({"sweep", "--grid", "small.grid", "--set", "run.end_time=0.3", "--out", "full"}, dir.path());
   EXPECT_EQ(again.exit_code, 2);
   EXPECT_NE(again.err.find("exists: --resume finishes that sweep"), std::string::npos) << again.err;
 
@@ -140,10 +140,10 @@ TEST(SweepCommand, RefusesBadOptions) {
   EXPECT_EQ(run_dualcap({"sweep", "--jobs", "0"}, dir.path()).exit_code, 2);
   EXPECT_EQ(run_dualcap({"sweep", "--monte-carlo", "5"}, dir.path()).exit_code, 2);
   EXPECT_EQ(run_dualcap({"sweep", "--engine", "warp"}, dir.path()).exit_code, 2);
-  const auto varied = run_dualcap({"sweep", "--set", "control.speed_ratio=3"}, dir.path());
+  const auto varied = run_dualcap({"sweep", "--set", "controller.control.speed_ratio=3"}, dir.path());
   EXPECT_EQ(varied.exit_code, 2);
-  EXPECT_NE(varied.err.find("--set control.speed_ratio: the sweep varies it"), std::string::npos) << varied.err;
-  support::write_text(dir / "bad.grid", "control.speed_ratio = 1, 2\nfriction = 0.1\n");
+  EXPECT_NE(varied.err.find("--set controller.control.speed_ratio: the sweep varies it"), std::string::npos) << varied.err;
+  support::write_text(dir / "bad.grid", "controller.control.speed_ratio = 1, 2\nfriction = 0.1\n");
   const auto r = run_dualcap({"sweep", "--grid", "bad.grid"}, dir.path());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("bad.grid:2: unknown parameter \"friction\""), std::string::npos) << r.err;

@@ -69,11 +69,11 @@ TEST(FmuEngine, AgreesWithTheInProcessEngineThroughTheImpacts) {
   EXPECT_GE(a.impacts[0] + a.impacts[1], 2);
 }
 
-// The plant FMU's init.target_dx is the direct path's target_offset: an off-centre start, whose
+// The plant FMU's init.target.dx is the direct path's initial.target_offset: an off-centre start, whose
 // first contact is one-sided, agrees through the repeated, alternating impacts it gives.
 TEST(FmuEngine, AgreesOnAnOffCentreStartThroughRepeatedImpacts) {
   RunSpec spec = RunSpec::paper_case(*scenario::paper_case(3));
-  spec.scenario.target_offset = Vec2(0.01, 0.0);
+  spec.scenario.initial.target_offset = Vec2(0.01, 0.0);
   spec.options.rules.end_time = 4.0;
   // Round-off differences (parameters passed as text) grow through six impacts: 2e-9 at 3.2 s.
   const auto a = expect_engines_agree(spec, 1e-8);

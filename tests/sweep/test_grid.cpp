@@ -29,13 +29,13 @@ TEST(Grid, ListsRangesAndCommentsParse) {
   const Grid g = parse_grid(
       "# a comment line\n"
       "\n"
-      "control.tracking_angle = 90:45:5   # descending\n"
-      "contact.friction=0.1, 0.2 ,0.3\n"
-      "control.approach_speed = 0.05:0.30:0.05\r\n"
-      "integrator.method = 1\n",
+      "controller.control.tracking_angle = 90:45:5   # descending\n"
+      "contact.contact.friction=0.1, 0.2 ,0.3\n"
+      "V_h = 0.05:0.30:0.05\r\n"
+      "plant.solver.method = 1\n",
       "g.txt");
   ASSERT_EQ(g.axes.size(), 4u);
-  EXPECT_EQ(g.axes[0].parameter->name, "control.tracking_angle");
+  EXPECT_EQ(g.axes[0].parameter->name, "controller.control.tracking_angle");
   EXPECT_EQ(g.axes[0].line, 3);
   EXPECT_EQ(g.axes[0].values, (std::vector<double>{90, 85, 80, 75, 70, 65, 60, 55, 50, 45}));
   EXPECT_EQ(g.axes[1].values, (std::vector<double>{0.1, 0.2, 0.3}));
@@ -55,7 +55,7 @@ TEST(Grid, RangesStopAtOrBeforeTheStop) {
 }
 
 TEST(Grid, RunIdsCountThroughTheProductFirstLineSlowest) {
-  const GridDesign design(parse_grid("contact.friction = 0.1, 0.2\ncontact.damping = 1, 2, 3\ncontact.stiffness = 10, 20\n", "g"));
+  const GridDesign design(parse_grid("contact.contact.friction = 0.1, 0.2\ncontact.contact.damping = 1, 2, 3\ncontact.contact.stiffness = 10, 20\n", "g"));
   ASSERT_EQ(design.size(), 12u);
   std::size_t id = 0;
   std::vector<double> v(3);
@@ -71,27 +71,27 @@ TEST(Grid, RunIdsCountThroughTheProductFirstLineSlowest) {
 }
 
 TEST(Grid, ErrorsNameTheFileAndLine) {
-  EXPECT_EQ(error_of("contact.friction = 0.1\n\ncontact.stifness = 1\n").substr(0, 36), "g.txt:3: unknown parameter \"contact.");
-  EXPECT_EQ(error_of("contact.friction = 0.1, x\n"), "g.txt:1: contact.friction: \"x\" is not a number");
-  EXPECT_EQ(error_of("# c\ncontact.friction = 0.1\ncontact.friction = 0.2\n"),
-            "g.txt:3: contact.friction already given on line 2");
-  EXPECT_EQ(error_of("contact.friction 0.1\n"), "g.txt:1: expected NAME = VALUES, got \"contact.friction 0.1\"");
-  EXPECT_EQ(error_of("contact.friction = \n"), "g.txt:1: no values for contact.friction");
-  EXPECT_EQ(error_of("contact.friction = 0:1\n"), "g.txt:1: a range is start:stop:step, got \"0:1\"");
-  EXPECT_EQ(error_of("contact.friction = 0:1:0\n"), "g.txt:1: range 0:1:0 needs finite numbers and a step != 0");
-  EXPECT_EQ(error_of("\n\nintegrator.order = 1:2:0.5\n"), "g.txt:3: integrator.order: 0.5 is not a whole number");
-  EXPECT_EQ(error_of("contact.clamped = 0, 3\n"), "g.txt:1: contact.clamped: 3 is not a boolean (0 or 1)");
+  EXPECT_EQ(error_of("contact.contact.friction = 0.1\n\ncontact.contact.stifness = 1\n").substr(0, 36), "g.txt:3: unknown parameter \"contact.");
+  EXPECT_EQ(error_of("contact.contact.friction = 0.1, x\n"), "g.txt:1: contact.contact.friction: \"x\" is not a number");
+  EXPECT_EQ(error_of("# c\ncontact.contact.friction = 0.1\ncontact.contact.friction = 0.2\n"),
+            "g.txt:3: contact.contact.friction already given on line 2");
+  EXPECT_EQ(error_of("contact.contact.friction 0.1\n"), "g.txt:1: expected NAME = VALUES, got \"contact.contact.friction 0.1\"");
+  EXPECT_EQ(error_of("contact.contact.friction = \n"), "g.txt:1: no values for contact.contact.friction");
+  EXPECT_EQ(error_of("contact.contact.friction = 0:1\n"), "g.txt:1: a range is start:stop:step, got \"0:1\"");
+  EXPECT_EQ(error_of("contact.contact.friction = 0:1:0\n"), "g.txt:1: range 0:1:0 needs finite numbers and a step != 0");
+  EXPECT_EQ(error_of("\n\nplant.solver.order = 1:2:0.5\n"), "g.txt:3: plant.solver.order: 0.5 is not a whole number");
+  EXPECT_EQ(error_of("plant.solver.method = 0, 0.5\n"), "g.txt:1: plant.solver.method: 0.5 is not a whole number");
   EXPECT_EQ(error_of("# nothing\n"), "g.txt: no NAME = VALUES line");
-  EXPECT_EQ(error_of("contact.friction = 0:1:1e-5\ncontact.damping = 0:1:1e-5\n"), "g.txt:2: the grid has more than 10^8 runs");
+  EXPECT_EQ(error_of("contact.contact.friction = 0:1:1e-5\ncontact.contact.damping = 0:1:1e-5\n"), "g.txt:2: the grid has more than 10^8 runs");
 }
 
 TEST(Grid, ThePaperGridIsTheSixHundredSixtyRunsOfSection62) {
   const GridDesign design(paper_grid());
   ASSERT_EQ(design.size(), 660u);
   ASSERT_EQ(design.parameters().size(), 3u);
-  EXPECT_EQ(design.parameters()[0]->name, "control.tracking_angle");
-  EXPECT_EQ(design.parameters()[1]->name, "control.speed_ratio");
-  EXPECT_EQ(design.parameters()[2]->name, "control.approach_speed");
+  EXPECT_EQ(design.parameters()[0]->name, "controller.control.tracking_angle");
+  EXPECT_EQ(design.parameters()[1]->name, "controller.control.speed_ratio");
+  EXPECT_EQ(design.parameters()[2]->name, "V_h");
   // Independently: theta_h 90 - 5 i, K_h 1 + 2 j, V_h 0.05 (k + 1).
   std::vector<double> v(3);
   std::size_t id = 0;

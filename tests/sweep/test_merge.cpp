@@ -70,7 +70,7 @@ TEST_F(Merge, DuplicateAndMissingRunsAreRefused) {
 TEST_F(Merge, ShardsOfDifferentSweepsAreRefused) {
   SweepSettings other = support::small_sweep(dir_ / "other", 1);
   other.shard = Shard{2, 3};
-  other.assignments.push_back("contact.friction=0.2");
+  other.assignments.push_back("contact.contact.friction=0.2");
   const SweepReport r = run_sweep(other);
   const std::string message = merge_error(dir_ / "m.csv", {shards_[0], r.table, shards_[2]});
   EXPECT_NE(message.find("describe different sweeps"), std::string::npos) << message;

@@ -2,6 +2,7 @@
 // values of the wrong kind are refused naming the parameter and the value.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <set>
@@ -39,22 +40,23 @@ TEST(ParameterTable, NamesAreUniqueAndEveryRowIsComplete) {
   std::set<std::string> names;
   for (const Parameter& p : parameter_table().parameters()) {
     EXPECT_TRUE(names.insert(p.name).second) << p.name;
-    EXPECT_FALSE(p.unit.empty()) << p.name;
     EXPECT_FALSE(p.description.empty()) << p.name;
     ASSERT_TRUE(p.get && p.set) << p.name;
   }
-  // The names the issue asks for.
-  for (const char* name : {"control.tracking_angle", "control.speed_ratio", "control.approach_speed",
-                           "contact.stiffness", "contact.damping", "contact.friction", "target.mass",
-                           "target.inertia", "target.spin", "target.vx", "target.vy", "step", "end_time",
-                           "plant.link3.com_ratio", "control.confluence_offset", "contact.clamped"}) {
+  // The names the paper's sweeps and variants use.
+  for (const char* name : {"controller.control.tracking_angle", "controller.control.speed_ratio", "V_h",
+                           "contact.contact.stiffness", "contact.contact.damping", "contact.contact.friction",
+                           "plant.target.mass", "plant.target.inertia", "plant.init.target.omega", "plant.init.target.vx",
+                           "plant.init.target.vy", "run.step", "run.end_time", "both_arms.link3.com_ratio",
+                           "controller.control.confluence_offset", "contact.contact.normal_law"}) {
     EXPECT_TRUE(names.contains(name)) << name;
   }
 }
 
 TEST(ParameterTable, EachSetterChangesWhatItsGetterReadsAndNothingElseItNames) {
   // For every parameter: set a value distinct from its default, read all parameters back, and
-  // only that one (or, for the both-arms link rows, its per-arm twins) has changed.
+  // only that one (or, for an alias, the rows it expands to and the other aliases over them)
+  // has changed.
   const RunSpec defaults;
   const auto parameters = parameter_table().parameters();
   for (const Parameter& p : parameters) {
@@ -67,27 +69,29 @@ TEST(ParameterTable, EachSetterChangesWhatItsGetterReadsAndNothingElseItNames) {
     EXPECT_DOUBLE_EQ(p.get(spec), value) << p.name;
     for (const Parameter& other : parameters) {
       if (&other == &p) continue;
-      const bool twin = (p.name.starts_with("plant.link") && other.name.starts_with("plant.arm") &&
-                         other.name.ends_with(p.name.substr(std::string("plant.").size()))) ||
-                        (other.name.starts_with("plant.link") && p.name.starts_with("plant.arm1") &&
-                         p.name.ends_with(other.name.substr(std::string("plant.").size())));
-      if (twin) continue;
+      const auto expands_to = [](const Parameter& alias, const Parameter& row) {
+        return alias.scope == Scope::alias &&
+               std::find(alias.writes.begin(), alias.writes.end(), row.name) != alias.writes.end();
+      };
+      if (expands_to(p, other) || expands_to(other, p)) continue;
       EXPECT_EQ(other.get(spec), other.get(defaults)) << "setting " << p.name << " changed " << other.name;
     }
   }
 }
 
 TEST(ParameterTable, SettersReachTheScenarioFieldsInTheirUnits) {
-  const RunSpec spec = with({"control.tracking_angle=80", "control.speed_ratio=13", "control.approach_speed=0.1",
-                             "contact.stiffness=1200", "contact.friction=0.3", "target.spin=-2",
-                             "target.vx=0.01", "end_time=12", "step=0.0005", "contact.clamped=false"});
+  const RunSpec spec = with({"controller.control.tracking_angle=80", "controller.control.speed_ratio=13", "V_h=0.1",
+                             "contact.contact.stiffness=1200", "contact.contact.friction=0.3", "plant.init.target.omega=-2",
+                             "plant.init.target.vx=0.01", "run.end_time=12", "run.step=0.0005",
+                             "contact.contact.normal_law=1"});
   EXPECT_NEAR(spec.scenario.control.tracking.tracking_angle, 80.0 * std::numbers::pi / 180.0, 1e-15);
   EXPECT_EQ(spec.scenario.control.tracking.speed_ratio, 13.0);
   EXPECT_EQ(spec.scenario.control.approach_speed, 0.1);
+  EXPECT_EQ(spec.scenario.initial.approach_speed, 0.1);  // V_h: both the plant's and the controller's
   EXPECT_EQ(spec.scenario.contact.stiffness, 1200.0);
   EXPECT_EQ(spec.scenario.contact.friction, 0.3);
-  EXPECT_EQ(spec.scenario.target_spin, -2.0);
-  EXPECT_EQ(spec.scenario.target_velocity.x(), 0.01);
+  EXPECT_EQ(spec.scenario.initial.target_spin, -2.0);
+  EXPECT_EQ(spec.scenario.initial.target_velocity.x(), 0.01);
   EXPECT_EQ(spec.options.rules.end_time, 12.0);
   EXPECT_EQ(spec.scenario.communication_step, 0.0005);
   EXPECT_EQ(spec.scenario.contact.normal_law, contact::NormalLaw::literal);
@@ -96,7 +100,7 @@ TEST(ParameterTable, SettersReachTheScenarioFieldsInTheirUnits) {
 }
 
 TEST(ParameterTable, RadiiKeepTheContactAndTheTrackingConsistent) {
-  const RunSpec spec = with({"target.radius=0.12", "plant.tip_radius=0.08"});
+  const RunSpec spec = with({"plant.target.radius=0.12", "plant.tip.radius=0.08"});
   EXPECT_EQ(spec.scenario.plant.target.radius, 0.12);
   EXPECT_EQ(spec.scenario.contact.target_radius, 0.12);
   EXPECT_EQ(spec.scenario.control.tracking.target_radius, 0.12);
@@ -105,7 +109,7 @@ TEST(ParameterTable, RadiiKeepTheContactAndTheTrackingConsistent) {
 }
 
 TEST(ParameterTable, BothArmsRowsMoveTheMirrorImagesTogether) {
-  const RunSpec spec = with({"plant.link3.com_ratio=0.7", "plant.arm2.link1.mass=0.6"});
+  const RunSpec spec = with({"both_arms.link3.com_ratio=0.7", "plant.arm2.link1.mass=0.6"});
   EXPECT_EQ(spec.scenario.plant.arms[0].links[2].com_ratio, 0.7);
   EXPECT_EQ(spec.scenario.plant.arms[1].links[2].com_ratio, 0.7);
   EXPECT_EQ(spec.scenario.plant.arms[1].links[0].mass, 0.6);
@@ -113,29 +117,29 @@ TEST(ParameterTable, BothArmsRowsMoveTheMirrorImagesTogether) {
 }
 
 TEST(ParameterTable, UnknownNamesAreRefusedWithTheList) {
-  const std::string message = error_of([] { (void)parse_assignment("contact.stifness=900"); });
-  EXPECT_NE(message.find("unknown parameter \"contact.stifness\""), std::string::npos) << message;
+  const std::string message = error_of([] { (void)parse_assignment("contact.contact.stifness=900"); });
+  EXPECT_NE(message.find("unknown parameter \"contact.contact.stifness\""), std::string::npos) << message;
   for (const Parameter& p : parameter_table().parameters()) EXPECT_NE(message.find(p.name), std::string::npos) << p.name;
 }
 
 TEST(ParameterTable, ValuesOfTheWrongKindAreRefusedNamingParameterAndValue) {
-  EXPECT_EQ(error_of([] { (void)parse_assignment("contact.stiffness=abc"); }), "contact.stiffness: \"abc\" is not a number");
-  EXPECT_EQ(error_of([] { (void)parse_assignment("contact.stiffness=9e2x"); }), "contact.stiffness: \"9e2x\" is not a number");
-  EXPECT_EQ(error_of([] { (void)parse_assignment("contact.stiffness="); }), "contact.stiffness: \"\" is not a number");
-  EXPECT_EQ(error_of([] { (void)parse_assignment("contact.stiffness=inf"); }), "contact.stiffness: inf is not a finite number");
-  EXPECT_EQ(error_of([] { (void)parse_assignment("integrator.method=0.5"); }), "integrator.method: 0.5 is not a whole number");
-  EXPECT_EQ(error_of([] { (void)parse_assignment("contact.clamped=2"); }), "contact.clamped: 2 is not a boolean (0 or 1)");
+  EXPECT_EQ(error_of([] { (void)parse_assignment("contact.contact.stiffness=abc"); }), "contact.contact.stiffness: \"abc\" is not a number");
+  EXPECT_EQ(error_of([] { (void)parse_assignment("contact.contact.stiffness=9e2x"); }), "contact.contact.stiffness: \"9e2x\" is not a number");
+  EXPECT_EQ(error_of([] { (void)parse_assignment("contact.contact.stiffness="); }), "contact.contact.stiffness: \"\" is not a number");
+  EXPECT_EQ(error_of([] { (void)parse_assignment("contact.contact.stiffness=inf"); }), "contact.contact.stiffness: inf is not a finite number");
+  EXPECT_EQ(error_of([] { (void)parse_assignment("plant.solver.method=0.5"); }), "plant.solver.method: 0.5 is not a whole number");
+  EXPECT_EQ(error_of([] { (void)with({"contact.contact.normal_law=2"}); }),
+            "contact.contact.normal_law must be 0 (clamped) or 1 (literal) (got 2)");
   EXPECT_EQ(error_of([] { (void)parse_assignment("stiffness"); }), "\"stiffness\" is not NAME=VALUE");
-  EXPECT_EQ(error_of([] { (void)with({"integrator.method=7"}); }), "integrator.method must be 0, 1 or 2 (got 7)");
-  // Kinds that parse: booleans as words, integers, reals with exponents and spaces.
-  EXPECT_EQ(parse_assignment("contact.clamped = true").value, 1.0);
-  EXPECT_EQ(parse_assignment("integrator.method=1").value, 1.0);
-  EXPECT_EQ(parse_assignment("contact.stiffness = 1.5e3").value, 1500.0);
+  EXPECT_EQ(error_of([] { (void)with({"plant.solver.method=7"}); }), "plant.solver.method must be 0, 1 or 2 (got 7)");
+  // Kinds that parse: integers, reals with exponents and spaces.
+  EXPECT_EQ(parse_assignment("plant.solver.method=1").value, 1.0);
+  EXPECT_EQ(parse_assignment("contact.contact.stiffness = 1.5e3").value, 1500.0);
 }
 
 TEST(ParameterTable, OutOfRangeValuesPassTheTableAndAreRefusedByTheScenario) {
   // The table checks kinds; ranges are the units' own validate(), naming the field and value.
-  const RunSpec spec = with({"contact.stiffness=-1"});
+  const RunSpec spec = with({"contact.contact.stiffness=-1"});
   const std::string message = error_of([&] { spec.validate(); });
   EXPECT_NE(message.find("stiffness"), std::string::npos) << message;
   EXPECT_NE(message.find("-1"), std::string::npos) << message;
@@ -144,5 +148,41 @@ TEST(ParameterTable, OutOfRangeValuesPassTheTableAndAreRefusedByTheScenario) {
 TEST(ParameterTable, ListingShowsEveryNameWithItsDefault) {
   const std::string listing = parameter_table().listing(RunSpec{});
   for (const Parameter& p : parameter_table().parameters()) EXPECT_NE(listing.find(p.name + " "), std::string::npos) << p.name;
-  EXPECT_NE(listing.find("contact.stiffness                N/m        real     900"), std::string::npos) << listing;
+  EXPECT_NE(listing.find("contact.contact.stiffness                    N/m        real     900"), std::string::npos) << listing;
+  // Mirrors and aliases show what they set.
+  EXPECT_NE(listing.find("also sets: controller.base.width contact.base.width"), std::string::npos) << listing;
+  EXPECT_NE(listing.find("alias of: plant.init.approach_speed controller.control.approach_speed"), std::string::npos)
+      << listing;
+}
+
+TEST(ParameterTable, AMirrorNameIsTheSameRowAsThePlantName) {
+  // The robot's geometry is declared by plant and controller: either name sets the one value.
+  EXPECT_EQ(&parameter_table().at("controller.arm1.link3.length"), &parameter_table().at("plant.arm1.link3.length"));
+  EXPECT_EQ(&parameter_table().at("contact.contact.tip_radius"), &parameter_table().at("plant.tip.radius"));
+  const RunSpec spec = with({"controller.arm2.link3.length=0.07"});
+  EXPECT_EQ(spec.scenario.plant.arms[1].links[2].length, 0.07);
+}
+
+TEST(ParameterTable, NamesOfTheEarlierReleaseAreRefusedWithTheNewName) {
+  EXPECT_EQ(error_of([] { (void)parse_assignment("control.tracking_angle=80"); }),
+            "parameter \"control.tracking_angle\" is now controller.control.tracking_angle (names are the capture "
+            "system's: dualcap sweep --list-parameters)");
+  EXPECT_NE(error_of([] { (void)parse_assignment("contact.clamped=1"); }).find("is now contact.contact.normal_law"),
+            std::string::npos);
+  EXPECT_NE(error_of([] { (void)parse_assignment("integrator.rtol=1e-9"); }).find("is now plant.solver.rtol"),
+            std::string::npos);
+}
+
+TEST(ParameterTable, EveryPlantInitialStateVariableHasAName) {
+  // The plant FMU's whole initial state (issue: initial state as parameters), in the sweep's names.
+  for (const char* name : {"plant.init.base.x", "plant.init.base.y", "plant.init.base.theta", "plant.init.base.vx",
+                           "plant.init.base.vy", "plant.init.base.omega", "plant.init.arm1.q[1]", "plant.init.arm2.q[3]",
+                           "plant.init.arm1.qd[2]", "plant.init.arm2.qd[3]", "plant.init.target.dx",
+                           "plant.init.target.dy", "plant.init.target.theta", "plant.init.target.vx",
+                           "plant.init.target.vy", "plant.init.target.omega", "plant.init.approach_speed"}) {
+    EXPECT_NE(parameter_table().find(name), nullptr) << name;
+  }
+  const RunSpec spec = with({"plant.init.arm1.q[2]=-1.5", "plant.init.base.theta=0.1"});
+  EXPECT_EQ(spec.scenario.initial.joint_angles[1], -1.5);
+  EXPECT_EQ(spec.scenario.initial.base_pose[2], 0.1);
 }

@@ -41,7 +41,7 @@ TEST(Sweep, EachRowIsTheOutcomeOfItsParametersRunAlone) {
   ASSERT_EQ(lines.size(), 9u);
   const std::string& header = lines[0];
   EXPECT_EQ(header,
-            "run_id,control.tracking_angle,control.speed_ratio,control.approach_speed,outcome,reason,capture_time,"
+            "run_id,controller.control.tracking_angle,controller.control.speed_ratio,V_h,outcome,reason,capture_time,"
             "decided_time,end_time,impacts1,impacts2,final_target_omega,final_base_omega,max_normal_force,status,error,"
             "wall_time");
   int captures = 0, escapes = 0;
@@ -132,7 +132,7 @@ TEST(Sweep, ResumeRefusesAnotherSweepsDirectory) {
   // Other --set values: sweep.json differs.
   SweepSettings other = support::small_sweep(dir / "out", 2);
   other.resume = true;
-  other.assignments.push_back("contact.friction=0.2");
+  other.assignments.push_back("contact.contact.friction=0.2");
   EXPECT_THROW((void)run_sweep(other), std::invalid_argument);
   // Rows whose values are not the design's for their id.
   std::string table = support::read_text(dir / "out" / "sweep.csv");
@@ -146,13 +146,13 @@ TEST(Sweep, ResumeRefusesAnotherSweepsDirectory) {
     (void)run_sweep(same);
     ADD_FAILURE() << "resumed a table with foreign rows";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("run 3: control.tracking_angle = 70, this sweep has 65"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("run 3: controller.control.tracking_angle = 70, this sweep has 65"), std::string::npos) << e.what();
   }
 }
 
 TEST(Sweep, AFailedRunIsRecordedWithItsReasonAndTheSweepCarriesOn) {
   ScratchDir dir("sweep");
-  const std::string grid = std::string(support::kSmallGrid) + "contact.stiffness = 900, -1\n";
+  const std::string grid = std::string(support::kSmallGrid) + "contact.contact.stiffness = 900, -1\n";
   const SweepReport r = run_sweep(support::small_sweep(dir / "out", 2, grid));
   EXPECT_EQ(r.ran, 16u);
   EXPECT_EQ(r.failed, 8u);
@@ -163,7 +163,7 @@ TEST(Sweep, AFailedRunIsRecordedWithItsReasonAndTheSweepCarriesOn) {
   for (std::size_t i = 1; i < lines.size(); ++i) {
     const auto f = fields(lines[i]);
     ASSERT_EQ(f.size(), fields(header).size()) << lines[i];
-    const bool negative = f[column(header, "contact.stiffness")] == "-1";
+    const bool negative = f[column(header, "contact.contact.stiffness")] == "-1";
     EXPECT_EQ(f[column(header, "status")], negative ? "failed" : "ok") << lines[i];
     if (negative) {
       EXPECT_TRUE(f[column(header, "outcome")].empty());
@@ -177,7 +177,7 @@ TEST(Sweep, AFailedRunIsRecordedWithItsReasonAndTheSweepCarriesOn) {
 
 TEST(Sweep, MonteCarloSweepsAreReproducibleBySeed) {
   ScratchDir dir("sweep");
-  const auto distributions = parse_distributions("target.inertia = uniform 0.003 0.004\ncontact.friction = lognormal -2.3 0.3\n", "d");
+  const auto distributions = parse_distributions("plant.target.inertia = uniform 0.003 0.004\ncontact.contact.friction = lognormal -2.3 0.3\n", "d");
   const auto make = [&](const char* out, std::uint64_t seed, unsigned jobs) {
     SweepSettings s = support::small_sweep(dir / out, jobs);
     s.design = std::make_shared<MonteCarloDesign>(distributions, 6, seed);
@@ -188,5 +188,5 @@ TEST(Sweep, MonteCarloSweepsAreReproducibleBySeed) {
   const std::string a = make("a", 11, 1), b = make("b", 11, 2), c = make("c", 12, 2);
   EXPECT_EQ(support::without_wall_time(a), support::without_wall_time(b));
   EXPECT_NE(support::without_wall_time(a), support::without_wall_time(c));
-  EXPECT_EQ(support::lines_of(a)[0].substr(0, 46), "run_id,target.inertia,contact.friction,outcome");
+  EXPECT_EQ(support::lines_of(a)[0].substr(0, 61), "run_id,plant.target.inertia,contact.contact.friction,outcome,");
 }

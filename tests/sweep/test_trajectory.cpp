@@ -1,5 +1,5 @@
 // The direct engine's observer rows and trajectory.csv: the drawing points agree with forward
-// kinematics written out here from the geometry of NOTES.md §2, the rows follow the output
+// kinematics written out here from the geometry of docs/MODEL.md §2, the rows follow the output
 // interval, and the per-point signals add up to the run's summary.
 #include <gtest/gtest.h>
 
@@ -84,7 +84,7 @@ TEST(Trajectory, DrawingPointsAreTheForwardKinematicsOfTheStatesColumns) {
     EXPECT_NEAR(c["base.corner3.x"][i], xb + ct * p.base.width / 2 - st * p.base.depth / 2, 1e-12);
     EXPECT_NEAR(c["base.corner3.y"][i], yb + st * p.base.width / 2 + ct * p.base.depth / 2, 1e-12);
   }
-  // The tips start at (-+0.2452, 0.3365) (NOTES.md §2) and the first contact closes the 0.0452 m gap.
+  // The tips start at (-+0.2452, 0.3365) (docs/MODEL.md §2) and the first contact closes the 0.0452 m gap.
   EXPECT_NEAR(c["arm1.tip.x"][0], -0.2452, 5e-4);
   EXPECT_NEAR(c["arm2.tip.x"][0], 0.2452, 5e-4);
   EXPECT_NEAR(c["arm1.tip.y"][0], 0.3365, 5e-4);

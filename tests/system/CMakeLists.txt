@@ -32,18 +32,10 @@ target_compile_definitions(system_tests PRIVATE
   CAPTURE_SOURCE_DIR="${PROJECT_SOURCE_DIR}/master/system/capture")
 
 # The capture system's description and parameter sets are valid SSP 1.0.
-find_program(XMLLINT xmllint)
 set(capture ${PROJECT_SOURCE_DIR}/master/system/capture)
-if(XMLLINT)
-  add_test(NAME system.capture_ssd_validates_against_ssp1_schema
-    COMMAND ${XMLLINT} --noout --schema ${DUALCAP_SCHEMA_DIR}/ssp1/SystemStructureDescription.xsd
-      ${capture}/SystemStructure.ssd)
-  add_test(NAME system.capture_ssv_validate_against_ssp1_schema
-    COMMAND ${XMLLINT} --noout --schema ${DUALCAP_SCHEMA_DIR}/ssp1/SystemStructureParameterValues.xsd
-      ${capture}/resources/case1.ssv ${capture}/resources/case2.ssv ${capture}/resources/case3.ssv)
-  set_tests_properties(system.capture_ssd_validates_against_ssp1_schema
-    system.capture_ssv_validate_against_ssp1_schema PROPERTIES LABELS system_tests)
-else()  # a missing validator must not look like a pass
-  add_test(NAME system.capture_ssd_validates_against_ssp1_schema COMMAND ${CMAKE_COMMAND} -E false)
-  message(WARNING "xmllint not found (Debian package libxml2-utils): the SSP schema tests will fail")
-endif()
+dualcap_add_schema_test(system.capture_ssd_validates_against_ssp1_schema
+  SCHEMA ssp1/SystemStructureDescription.xsd LABELS system_tests
+  FILES ${capture}/SystemStructure.ssd)
+dualcap_add_schema_test(system.capture_ssv_validate_against_ssp1_schema
+  SCHEMA ssp1/SystemStructureParameterValues.xsd LABELS system_tests
+  FILES ${capture}/resources/case1.ssv ${capture}/resources/case2.ssv ${capture}/resources/case3.ssv)

@@ -119,8 +119,10 @@ fmi2Status Instance::bad_call(Call call, std::string_view why) {
 
 fmi2Status Instance::unsupported(Call call, std::string_view why) { return bad_call(call, why); }
 
-fmi2Status Instance::invalid_parameters(std::string_view library_message) {
-  log_error(describe_invalid_parameter(*model_, library_message));
+fmi2Status Instance::invalid_parameters(const std::invalid_argument& error) {
+  const auto* field = dynamic_cast<const FieldError*>(&error);
+  log_error(field != nullptr ? describe_invalid_parameter(*model_, *field)
+                             : "invalid parameter: " + std::string(error.what()));
   return fmi2Error;
 }
 
@@ -212,7 +214,7 @@ fmi2Status Instance::exit_initialization_mode() {
   try {
     model_->exit_initialization();
   } catch (const std::invalid_argument& e) {
-    return invalid_parameters(e.what());
+    return invalid_parameters(e);
   }
   layer_.mode = Mode::step_complete;
   layer_.time = layer_.experiment.start_time;
@@ -277,7 +279,7 @@ bool Instance::refresh_initial_outputs() {
   try {
     model_->update_initial_outputs();
   } catch (const std::invalid_argument& e) {
-    invalid_parameters(e.what());
+    invalid_parameters(e);
     return false;
   }
   layer_.outputs_stale = false;

@@ -89,7 +89,7 @@ class Instance final : public LogSink {
   StateBlob* own_state(fmi2FMUstate state) const noexcept;
   StateBlob* new_state();
   fmi2Status bad_call(Call call, std::string_view why);
-  fmi2Status invalid_parameters(std::string_view library_message);
+  fmi2Status invalid_parameters(const std::invalid_argument& error);
 
   std::string name_;
   fmi2CallbackLogger logger_;

@@ -362,21 +362,12 @@ std::string value_text(const Variable& v) {
   return "?";
 }
 
-std::string describe_invalid_parameter(const Model& model, std::string_view library_message) {
-  // The libraries word a rejection "<field> must be ..." (or "<field> <rule>, got ..."): the
-  // field leads the message. Longest match, as a whole field ("links[2].mass" is not "mass").
-  const Variable* best = nullptr;
+std::string describe_invalid_parameter(const Model& model, const FieldError& error) {
   for (const Variable& v : model.variables()) {
-    if (v.library_field.empty() || !library_message.starts_with(v.library_field)) continue;
-    const auto end = v.library_field.size();
-    const bool whole = end == library_message.size() || library_message[end] == ' ' ||
-                       library_message[end] == ':' || library_message[end] == ',';
-    if (!whole) continue;
-    if (best == nullptr || v.library_field.size() > best->library_field.size()) best = &v;
+    if (v.library_field.empty() || v.library_field != error.field()) continue;
+    return "invalid parameter " + v.name + " = " + value_text(v) + ": " + error.what();
   }
-  if (best == nullptr) return "invalid parameter: " + std::string(library_message);
-  return "invalid parameter " + best->name + " = " + value_text(*best) + ": " +
-         std::string(library_message);
+  return "invalid parameter: " + std::string(error.what());
 }
 
 }  // namespace dualcap::fmu

@@ -12,6 +12,7 @@ Scenario Scenario::paper(double tracking_angle_deg, double speed_ratio, double a
   s.control.tracking.tracking_angle = tracking_angle_deg * std::numbers::pi / 180.0;
   s.control.tracking.speed_ratio = speed_ratio;
   s.control.approach_speed = approach_speed;
+  s.initial.approach_speed = approach_speed;
   s.propagate_geometry();
   return s;
 }
@@ -39,21 +40,12 @@ void Scenario::validate() const {
                                   std::to_string(contact_step) + ")");
     }
   }
-  if (!std::isfinite(target_spin) || !target_offset.allFinite() || !target_velocity.allFinite()) {
-    throw std::invalid_argument("target_spin, target_offset and target_velocity must be finite");
-  }
+  initial.validate();
   if (contact.tip_radius != plant.tip_radius || contact.target_radius != plant.target.radius ||
       control.tracking.target_radius != plant.target.radius) {
     throw std::invalid_argument(
         "contact/controller radii differ from the plant's: call propagate_geometry()");
   }
-}
-
-plant::PlantState Scenario::initial_state() const {
-  plant::PlantState x = plant::paper_initial_state(plant, target_spin, control.approach_speed);
-  x.q.segment<2>(plant::index::target_x) += target_offset;
-  x.qdot.segment<2>(plant::index::target_x) = target_velocity;
-  return x;
 }
 
 }  // namespace dualcap::direct

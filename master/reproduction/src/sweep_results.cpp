@@ -24,7 +24,7 @@ Columns find_columns(const std::vector<std::string>& header, const std::string& 
     if (it == header.end()) throw std::runtime_error(where + ": no column " + std::string(name));
     return static_cast<std::size_t>(it - header.begin());
   };
-  return {column("control.tracking_angle"), column("control.speed_ratio"), column("control.approach_speed"),
+  return {column("controller.control.tracking_angle"), column("controller.control.speed_ratio"), column("V_h"),
           column("outcome"),   column("reason"),     column("decided_time"),
           column("impacts1"),  column("impacts2"),   column("final_target_omega"),
           column("status")};
@@ -69,9 +69,9 @@ SweepResults read_sweep_results(const std::filesystem::path& table) {
     const std::string where = table.string() + ": run " + std::to_string(row.id);
     const std::vector<std::string> f = sweep::split_fields(row.line);
     RunResult r;
-    r.tracking_angle_deg = parse<double>(f[c.tracking_angle], "control.tracking_angle", where);
-    r.speed_ratio = parse<double>(f[c.speed_ratio], "control.speed_ratio", where);
-    r.approach_speed = parse<double>(f[c.approach_speed], "control.approach_speed", where);
+    r.tracking_angle_deg = parse<double>(f[c.tracking_angle], "controller.control.tracking_angle", where);
+    r.speed_ratio = parse<double>(f[c.speed_ratio], "controller.control.speed_ratio", where);
+    r.approach_speed = parse<double>(f[c.approach_speed], "V_h", where);
     r.failed = f[c.status] != "ok";
     if (!r.failed) {
       const auto outcome = parse_outcome(f[c.outcome]);

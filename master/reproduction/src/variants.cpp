@@ -8,40 +8,40 @@ namespace {
 
 // The off-centre start the cause variants build on: +10 mm is the smallest offset of the
 // probes whose first contact is one-sided in every run of the grid.
-constexpr const char* kReferenceOffset = "target.dx=0.01";
+constexpr const char* kReferenceOffset = "plant.init.target.dx=0.01";
 constexpr const char* kReference = "target_dx_p10mm";
 
 std::vector<Variant> make_variants() {
   return {
       {"table2", "Table 2 as printed: the target midway between the hands, both 0.0452 m away", {}, true, ""},
       {"link3_literal",
-       "Table 1's arm-2 link 3 as printed (0.06109 m, NOTES.md §1.4): hand 2 starts 0.8 mm further away",
+       "Table 1's arm-2 link 3 as printed (0.06109 m, docs/MODEL.md §1.4): hand 2 starts 0.8 mm further away",
        {"plant.arm2.link3.length=0.06109"}, false, "table2"},
-      {"target_dx_p2mm", "the target 2 mm towards hand 2: a one-sided first contact by hand 2", {"target.dx=0.002"}, false, "table2"},
-      {"target_dx_p5mm", "the target 5 mm towards hand 2", {"target.dx=0.005"}, false, "table2"},
+      {"target_dx_p2mm", "the target 2 mm towards hand 2: a one-sided first contact by hand 2", {"plant.init.target.dx=0.002"}, false, "table2"},
+      {"target_dx_p5mm", "the target 5 mm towards hand 2", {"plant.init.target.dx=0.005"}, false, "table2"},
       {"target_dx_p10mm", "the target 10 mm towards hand 2 (the reference off-centre start of the rows below)",
        {kReferenceOffset}, true, "table2"},
       {"target_dx_m10mm", "the target 10 mm towards hand 1: the first hit by the other hand, against the spin",
-       {"target.dx=-0.01"}, false, "table2"},
-      {"target_dx_p20mm", "the target 20 mm towards hand 2", {"target.dx=0.02"}, false, "table2"},
+       {"plant.init.target.dx=-0.01"}, false, "table2"},
+      {"target_dx_p20mm", "the target 20 mm towards hand 2", {"plant.init.target.dx=0.02"}, false, "table2"},
       {"target_dy_m10mm",
        "+10 mm along x and 10 mm towards the base: the hands hit above the target's centre (Sec. 6.1.2's "
        "mechanism of the base collision)",
-       {kReferenceOffset, "target.dy=-0.01"}, false, kReference},
+       {kReferenceOffset, "plant.init.target.dy=-0.01"}, false, kReference},
       {"unclamped_normal", "+10 mm, and Eq. (3) unclamped: the damper may pull while the bodies separate",
-       {kReferenceOffset, "contact.clamped=0"}, false, kReference},
+       {kReferenceOffset, "contact.contact.normal_law=1"}, false, kReference},
       {"link3_com_tip", "+10 mm, and link 3's centre of mass at the tip-sphere centre (the hand's mass at the hand)",
-       {kReferenceOffset, "plant.link3.com_ratio=1"}, false, kReference},
+       {kReferenceOffset, "both_arms.link3.com_ratio=1"}, false, kReference},
       {"step_0.5ms", "+10 mm, and a 0.5 ms communication step (half the sample-and-hold delay)",
-       {kReferenceOffset, "step=0.0005"}, false, kReference},
-      {"confluence_offset_rs", "+10 mm, and the confluence point moved out by r_s: the hand arrives touching (NOTES.md §4)",
-       {kReferenceOffset, "control.confluence_offset=0.1"}, false, kReference},
+       {kReferenceOffset, "run.step=0.0005"}, false, kReference},
+      {"confluence_offset_rs", "+10 mm, and the confluence point moved out by r_s: the hand arrives touching (docs/MODEL.md §4)",
+       {kReferenceOffset, "controller.control.confluence_offset=0.1"}, false, kReference},
       {"rest_speed",
        "+10 mm, and the hand heading for a target slower than 5 mm/s at 0.05 m/s (Eq. 19 commands a speed "
        "proportional to |v_t|)",
-       {kReferenceOffset, "control.rest_speed=0.05", "control.rest_velocity=0.005"}, false, kReference},
-      {"disc_inertia", "+10 mm, and the target's inertia of a uniform disc (0.01775 kg m2, NOTES.md §1.5)",
-       {kReferenceOffset, "target.inertia=0.01775"}, false, kReference},
+       {kReferenceOffset, "controller.control.rest_speed=0.05", "controller.control.rest_velocity=0.005"}, false, kReference},
+      {"disc_inertia", "+10 mm, and the target's inertia of a uniform disc (0.01775 kg m2, docs/MODEL.md §1.5)",
+       {kReferenceOffset, "plant.target.inertia=0.01775"}, false, kReference},
   };
 }
 

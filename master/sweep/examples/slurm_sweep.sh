@@ -6,7 +6,14 @@
 #   sbatch --dependency=afterok:$jobid --wrap "build/dualcap merge sweep-run/sweep.csv sweep-run/shard-*/sweep.csv"
 #
 # A task that is killed or requeued continues where it stopped (--resume), and the merge refuses
-# duplicate or missing runs.
+# duplicate or missing runs. Task K of an array 1-N runs shard K/N. To run some tasks again (one
+# that failed or ran out of time), say how many shards there are:
+#
+#   SHARDS=8 sbatch --array=3,5 master/sweep/examples/slurm_sweep.sh
+#
+# build/dualcap, sweep-run/ and the logs are relative to the folder sbatch is run in; DUALCAP=...
+# and OUT=... before sbatch change the first two (sbatch passes the environment on).
+# .ci/cluster runs this on a one-node Slurm cluster (4 tasks, an 8-run grid).
 #SBATCH --job-name=dualcap-sweep
 #SBATCH --array=1-8
 #SBATCH --cpus-per-task=2
@@ -17,7 +24,7 @@ set -euo pipefail
 DUALCAP=${DUALCAP:-build/dualcap}
 OUT=${OUT:-sweep-run}
 K=${SLURM_ARRAY_TASK_ID:?run this as a Slurm array job (sbatch), or set SLURM_ARRAY_TASK_ID}
-N=${SLURM_ARRAY_TASK_COUNT:-${SLURM_ARRAY_TASK_MAX:?}}
+N=${SHARDS:-${SLURM_ARRAY_TASK_COUNT:-${SLURM_ARRAY_TASK_MAX:?}}}
 
 mkdir -p "$OUT"
 exec "$DUALCAP" sweep --shard "$K/$N" --jobs "${SLURM_CPUS_PER_TASK:-1}" --out "$OUT/shard-$K" \

@@ -2,7 +2,6 @@
 
 #include <array>
 #include <cmath>
-#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -11,89 +10,32 @@
 #include "dualcap/master/system/system.hpp"
 #include "dualcap/master/system/system_simulation.hpp"
 #include "dualcap/plant/robot_model.hpp"
-#include "text.hpp"
+#include "dualcap/sweep/parameter_table.hpp"
 
 namespace dualcap::sweep {
 namespace {
 
 namespace ix = plant::index;
-constexpr double kDegree = std::numbers::pi / 180.0;
-
-// One start value: the FMU variable (component.variable) and its value from the RunSpec.
-struct Binding {
-  Binding(std::string name, double real) : variable(std::move(name)), value(text::number(real)) {}
-  Binding(std::string name, long whole) : variable(std::move(name)), value(std::to_string(whole)) {}
-  std::string variable;
-  std::string value;  // as the FMU's type reads it (Integers without an exponent)
-};
-
-// The robot's mass properties and geometry, under the names the plant and the controller share.
-void robot_bindings(const std::string& unit, const plant::PlantParameters& p, std::vector<Binding>& out) {
-  out.push_back({unit + ".base.mass", p.base.mass});
-  out.push_back({unit + ".base.inertia", p.base.inertia});
-  out.push_back({unit + ".base.width", p.base.width});
-  out.push_back({unit + ".base.depth", p.base.depth});
-  for (int k = 0; k < plant::kArms; ++k) {
-    const std::string arm = unit + ".arm" + std::to_string(k + 1);
-    out.push_back({arm + ".shoulder_x", p.arms[k].shoulder.x()});
-    out.push_back({arm + ".shoulder_y", p.arms[k].shoulder.y()});
-    for (int j = 0; j < plant::kLinksPerArm; ++j) {
-      const std::string link = arm + ".link" + std::to_string(j + 1);
-      const plant::LinkParameters& l = p.arms[k].links[j];
-      out.push_back({link + ".mass", l.mass});
-      out.push_back({link + ".inertia", l.inertia});
-      out.push_back({link + ".length", l.length});
-      out.push_back({link + ".com_ratio", l.com_ratio});
+// Every parameter of the three units from the spec, typed, straight from the parameter table
+// (the .ssd's bindings are overridden): each system row's value goes to its variable and its
+// mirrors; run-level rows are the master's, aliases are carried by their system rows.
+std::vector<master::SystemStartValue> start_values(const master::System& system, const RunSpec& spec) {
+  std::vector<master::SystemStartValue> out;
+  for (const Parameter& p : parameter_table().parameters()) {
+    if (p.scope != Scope::system) continue;
+    const double value = p.get(spec);
+    for (const std::string& name : p.writes) {
+      const auto port = system.find(name);
+      if (!port) throw std::runtime_error("the capture system has no parameter " + name);
+      switch (system.type_of(*port)) {
+        case master::model::VariableType::Real: out.push_back({*port, value}); break;
+        case master::model::VariableType::Integer:
+        case master::model::VariableType::Enumeration: out.push_back({*port, static_cast<std::int32_t>(value)}); break;
+        case master::model::VariableType::Boolean: out.push_back({*port, value != 0.0}); break;
+        case master::model::VariableType::String: throw std::runtime_error(name + " is a String: not a parameter of the table");
+      }
     }
   }
-  out.push_back({unit + ".tip.radius", p.tip_radius});
-  out.push_back({unit + ".target.radius", p.target.radius});
-}
-
-// Every parameter of the three units from the spec (the .ssd's bindings are overridden).
-std::vector<Binding> bindings(const RunSpec& spec) {
-  const direct::Scenario& s = spec.scenario;
-  std::vector<Binding> out;
-  robot_bindings("plant", s.plant, out);
-  out.push_back({"plant.target.mass", s.plant.target.mass});
-  out.push_back({"plant.target.inertia", s.plant.target.inertia});
-  out.push_back({"plant.init.approach_speed", s.control.approach_speed});
-  out.push_back({"plant.init.target_spin", s.target_spin});
-  out.push_back({"plant.init.target_dx", s.target_offset.x()});
-  out.push_back({"plant.init.target_dy", s.target_offset.y()});
-  out.push_back({"plant.init.target_vx", s.target_velocity.x()});
-  out.push_back({"plant.init.target_vy", s.target_velocity.y()});
-  out.push_back({"plant.solver.method", static_cast<long>(s.integrator.method)});
-  out.push_back({"plant.solver.rtol", s.integrator.relative_tolerance});
-  out.push_back({"plant.solver.atol", s.integrator.absolute_tolerance});
-  out.push_back({"plant.solver.max_steps", s.integrator.max_internal_steps});
-  out.push_back({"plant.solver.order", static_cast<long>(s.integrator.order)});
-
-  const controller::ControllerParameters& c = s.control;
-  robot_bindings("controller", s.plant, out);
-  out.push_back({"controller.control.tracking_angle", c.tracking.tracking_angle / kDegree});
-  out.push_back({"controller.control.speed_ratio", c.tracking.speed_ratio});
-  out.push_back({"controller.control.contact_angle", c.tracking.contact_angle / kDegree});
-  out.push_back({"controller.control.approach_speed", c.approach_speed});
-  out.push_back({"controller.control.confluence_offset", c.tracking.confluence_offset});
-  out.push_back({"controller.control.joint_rate_gain", c.joint_rate_gain});
-  out.push_back({"controller.control.max_joint_torque", c.max_joint_torque});
-  out.push_back({"controller.control.singularity_damping", c.singularity_damping});
-  out.push_back({"controller.control.manipulability_threshold", c.manipulability_threshold});
-  out.push_back({"controller.control.rest_speed", c.tracking.rest_speed});
-  out.push_back({"controller.control.rest_velocity", c.tracking.rest_velocity});
-  out.push_back({"controller.control.max_hand_speed", c.tracking.max_hand_speed});
-
-  const contact::ContactParameters& k = s.contact;
-  out.push_back({"contact.contact.stiffness", k.stiffness});
-  out.push_back({"contact.contact.damping", k.damping});
-  out.push_back({"contact.contact.friction", k.friction});
-  out.push_back({"contact.contact.tip_radius", k.tip_radius});
-  out.push_back({"contact.contact.target_radius", k.target_radius});
-  out.push_back({"contact.contact.normal_law", k.normal_law == contact::NormalLaw::clamped ? 0L : 1L});
-  out.push_back({"contact.contact.friction_regularisation", k.friction_regularisation});
-  out.push_back({"contact.base.width", s.plant.base.width});
-  out.push_back({"contact.base.depth", s.plant.base.depth});
   return out;
 }
 
@@ -156,9 +98,7 @@ scenario::RunSummary FmuEngine::run(const RunSpec& spec, RunObserver* observer) 
   }
   const master::System& system = loaded_->system;
   master::SystemSetup setup;
-  for (const Binding& b : bindings(spec)) {
-    setup.start_values.push_back(master::parse_system_start_value(system, b.variable + "=" + b.value));
-  }
+  setup.start_values = start_values(system, spec);
   const std::vector<std::string> names = recorded_names();
   setup.recorded = names;
   master::SystemSimulation simulation(system, std::move(setup));

@@ -97,9 +97,9 @@ Grid read_grid_file(const std::filesystem::path& file) {
 Grid paper_grid() {
   const ParameterTable& table = parameter_table();
   Grid grid;
-  grid.axes.push_back({&table.at("control.tracking_angle"), range_values(90.0, 45.0, 5.0), 0});
-  grid.axes.push_back({&table.at("control.speed_ratio"), range_values(1.0, 21.0, 2.0), 0});
-  grid.axes.push_back({&table.at("control.approach_speed"), range_values(0.05, 0.30, 0.05), 0});
+  grid.axes.push_back({&table.at("controller.control.tracking_angle"), range_values(90.0, 45.0, 5.0), 0});
+  grid.axes.push_back({&table.at("controller.control.speed_ratio"), range_values(1.0, 21.0, 2.0), 0});
+  grid.axes.push_back({&table.at("V_h"), range_values(0.05, 0.30, 0.05), 0});
   return grid;
 }
 

@@ -1,16 +1,16 @@
 #include "oscillator.hpp"
 
 #include <cmath>
-#include <stdexcept>
 #include <string>
+
+#include "dualcap/field_error.hpp"
 
 namespace dualcap::test {
 
 void OscillatorParameters::validate() const {
   auto require = [](bool ok, const char* field, double value, const char* rule) {
     if (!ok) {
-      throw std::invalid_argument(std::string(field) + " must be " + rule + " (got " +
-                                  std::to_string(value) + ")");
+      throw FieldError(field, rule, value);
     }
   };
   require(std::isfinite(mass) && mass > 0.0, "mass", mass, "finite and > 0");

@@ -13,7 +13,7 @@ struct BaseGeometry {
 
 // Signed distance from the target disc's surface to the base rectangle: > 0 apart, <= 0 touching
 // or overlapping. base_pose: centre of mass position and angle of the base.
-// The rectangle is centred on base_position (NOTES.md §2). Geometry is validated once by its
+// The rectangle is centred on base_position (docs/MODEL.md §2). Geometry is validated once by its
 // owner (BaseGeometry::validate); this per-step function does not check it.
 double target_base_distance(const BaseGeometry& base, const Vec2& base_position, double base_angle,
                             const Vec2& target_center, double target_radius);

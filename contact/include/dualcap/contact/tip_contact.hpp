@@ -1,4 +1,4 @@
-// Contact between a hand-tip sphere and the target disc (Sec. 3, Eqs. 2-9; NOTES.md §3).
+// Contact between a hand-tip sphere and the target disc (Sec. 3, Eqs. 2-9; docs/MODEL.md §3).
 // Pure functions of the given states: no hidden state.
 #pragma once
 
@@ -7,7 +7,7 @@
 namespace dualcap::contact {
 
 enum class NormalLaw {
-  clamped,  // F_n = max(0, k delta + c delta_dot): never pulls (default, NOTES.md §3)
+  clamped,  // F_n = max(0, k delta + c delta_dot): never pulls (default, docs/MODEL.md §3)
   literal,  // F_n = k delta + c delta_dot while delta > 0, Eq. (3) as printed
 };
 

@@ -1,4 +1,4 @@
-// Capture sequence by repeated impact (Sec. 4.2, NOTES.md §4): discrete state, copyable.
+// Capture sequence by repeated impact (Sec. 4.2, docs/MODEL.md §4): discrete state, copyable.
 #pragma once
 
 #include <array>

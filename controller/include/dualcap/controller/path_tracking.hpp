@@ -11,7 +11,7 @@ struct PathTrackingParameters {
   double speed_ratio = 7.0;        // K_h (Eq. 19)
   double contact_angle = 0.0;      // theta_p, rad (Sec. 6: 0)
   double target_radius = 0.1;      // r_t, m
-  double confluence_offset = 0.0;  // m; r_s makes the hand centre arrive touching (NOTES.md §4)
+  double confluence_offset = 0.0;  // m; r_s makes the hand centre arrive touching (docs/MODEL.md §4)
   double rest_speed = 0.0;         // m/s; hand speed towards x_p when the target is at rest
   double rest_velocity = 1e-9;     // m/s; |v_t| below this counts as at rest
   // m/s; caps Eq. (19), which grows without bound as the target's contact point nears Q.

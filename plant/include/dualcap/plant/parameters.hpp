@@ -1,4 +1,4 @@
-// Mass properties and geometry of the dual-arm robot and the target (Tables 1, 2; NOTES.md §1-2).
+// Mass properties and geometry of the dual-arm robot and the target (Tables 1, 2; docs/MODEL.md §1-2).
 #pragma once
 
 #include <array>
@@ -31,7 +31,7 @@ struct BaseParameters {
 
 struct TargetParameters {
   double mass = 0.0;     // kg
-  double inertia = 0.0;  // kg m^2 (Table 1 value, not a uniform disc: NOTES.md §1.5)
+  double inertia = 0.0;  // kg m^2 (Table 1 value, not a uniform disc: docs/MODEL.md §1.5)
   double radius = 0.0;   // m
 };
 
@@ -41,7 +41,7 @@ struct PlantParameters {
   double tip_radius = 0.0;                  // m, radius of the hand-tip sphere (d / 2)
   TargetParameters target;
 
-  // The paper's model: Table 1 with the errata of NOTES.md §1 (link 3 of arm 2 = 0.0619 m).
+  // The paper's model: Table 1 with the errata of docs/MODEL.md §1 (link 3 of arm 2 = 0.0619 m).
   static PlantParameters paper();
 
   // Throws std::invalid_argument naming the first bad field, e.g.

@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 
 #include "dualcap/plant/parameters.hpp"
+#include "dualcap/planar.hpp"
 
 namespace dualcap::plant {
 
@@ -42,11 +43,41 @@ struct PlantState {
   }
 };
 
-// Table 2 (NOTES.md §2): base at the origin, joint angles phi1 = [78 -90 -78] deg,
-// phi2 = [-78 90 78] deg, target at the midpoint between the tips, at rest, spinning at omega_t.
-// approach_speed = V_h > 0 starts the robot in the approach phase (our choice, NOTES.md §2):
-// joint and base rates that give hand 1 (+V_h, 0) and hand 2 (-V_h, 0) with zero hand rotation
-// and zero total robot momentum (J* phidot = xdot_h, drift = 0). V_h = 0: robot at rest.
+// The whole state at t = 0, defaults = Table 2 (docs/MODEL.md §2): base at the origin at rest,
+// joint angles phi1 = [78 -90 -78] deg, phi2 = [-78 90 78] deg, target at the midpoint between
+// the tips, at rest, spinning at omega_t = 3 rad/s.
+//
+// Two ways to give the robot's rates, never both:
+//  - approach_speed = V_h != 0 (our choice for the paper's runs, docs/MODEL.md §2): joint and base
+//    rates that give hand 1 (+V_h, 0) and hand 2 (-V_h, 0) with zero hand rotation and zero total
+//    robot momentum (J* phidot = xdot_h, drift = 0). The explicit rates must then be 0.
+//  - approach_speed = 0: base_rate and joint_rates as given (zero: the robot at rest).
+// The target's position is the midpoint between the two tip-sphere centres at the given robot
+// pose plus target_offset, so it follows the geometry and the pose (Sec. 5.2: both hands on a
+// line through the target's centre of mass).
+struct InitialConditions {
+  Eigen::Vector3d base_pose = Eigen::Vector3d::Zero();  // x, y (m), theta (rad)
+  Eigen::Vector3d base_rate = Eigen::Vector3d::Zero();  // vx, vy (m/s), omega (rad/s)
+  JointVector joint_angles = table2_joint_angles();     // rad, arm 1 then arm 2
+  JointVector joint_rates = JointVector::Zero();        // rad/s
+  Vec2 target_offset = Vec2::Zero();                    // m, from the midpoint between the tips
+  double target_angle = 0.0;                            // rad
+  Vec2 target_velocity = Vec2::Zero();                  // m/s
+  double target_spin = 3.0;                             // omega_t, rad/s
+  double approach_speed = 0.0;                          // V_h, m/s (see above)
+
+  static JointVector table2_joint_angles();
+  // Throws dualcap::FieldError naming the field as the plant FMU does ("init.arm1.q[2]",
+  // "init.base.vx", "init.target.omega", "init.approach_speed"): every value finite, and the
+  // explicit rates 0 while approach_speed is not.
+  void validate() const;
+};
+
+// The state these conditions give (validates them and the parameters; FieldError "init.
+// approach_speed" when J* is singular at the given pose, so no rates give the approach).
+PlantState initial_state(const PlantParameters& params, const InitialConditions& init);
+
+// Table 2 with the given spin and approach speed (the paper's runs; tests).
 PlantState paper_initial_state(const PlantParameters& params, double target_spin = 3.0,
                                double approach_speed = 0.0);
 

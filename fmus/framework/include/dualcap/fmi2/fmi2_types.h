@@ -1,5 +1,5 @@
 /* FMI 2.0 platform types and function types, declared by us exactly as the standard's
- * fmi2TypesPlatform.h and fmi2FunctionTypes.h define them (FMI 2.0.5; NOTES.md §6).
+ * fmi2TypesPlatform.h and fmi2FunctionTypes.h define them (FMI 2.0.5; docs/MODEL.md §6).
  * Plain C so that C and C++ importers can include it. */
 #ifndef DUALCAP_FMI2_TYPES_H
 #define DUALCAP_FMI2_TYPES_H

@@ -13,6 +13,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "dualcap/field_error.hpp"
 #include "dualcap/fmu/variable.hpp"
 
 namespace dualcap::fmu {
@@ -201,9 +202,9 @@ class Model {
 // Defined once per shared object (the unit's unit.cpp): the model this FMU instantiates.
 std::unique_ptr<Model> create_unit_model();
 
-// "arm2.link3.mass = -1: arms[1].links[2].mass must be finite and > 0 (got -1)" from a library's
-// validation message, naming the FMI variable whose library_field the message mentions.
-std::string describe_invalid_parameter(const Model& model, std::string_view library_message);
+// "invalid parameter arm2.link3.mass = -1: arms[1].links[2].mass must be finite and > 0 (got -1)"
+// from a library's typed rejection: the FMI variable whose library_field is the error's field.
+std::string describe_invalid_parameter(const Model& model, const FieldError& error);
 
 // "arm1.q[2]" from ("arm1.q", 2): the structured name of an array element (1-based).
 std::string indexed(std::string_view name, int index);

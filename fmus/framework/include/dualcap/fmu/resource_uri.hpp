@@ -1,4 +1,4 @@
-// fmuResourceLocation is a URI (NOTES.md §6): "file:///abs/path", "file:/abs/path" or
+// fmuResourceLocation is a URI (docs/MODEL.md §6): "file:///abs/path", "file:/abs/path" or
 // "file://localhost/abs/path", percent-encoded.
 #pragma once
 

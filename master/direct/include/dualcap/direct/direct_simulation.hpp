@@ -1,5 +1,5 @@
 // The plant, contact and controller libraries coupled in-process, with the same sample-and-hold
-// and the same Gauss-Seidel order as the co-simulation of the three FMUs (NOTES.md §6): at each
+// and the same Gauss-Seidel order as the co-simulation of the three FMUs (docs/MODEL.md §6): at each
 // communication point the contact and the controller sample the plant's state, then the plant
 // integrates over the step with their outputs held. This is the "direct path" baseline.
 #pragma once

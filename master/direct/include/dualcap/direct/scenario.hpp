@@ -13,9 +13,9 @@ struct Scenario {
   plant::IntegratorSettings integrator{};
   contact::ContactParameters contact{};
   controller::ControllerParameters control{};
-  double target_spin = 3.0;       // omega_t at t = 0, rad/s (Table 2)
-  Vec2 target_offset = Vec2::Zero();    // m, added to Table 2's target position (midway between the tips)
-  Vec2 target_velocity = Vec2::Zero();  // m/s at t = 0 (Table 2: at rest)
+  // The state at t = 0 (Table 2); its approach_speed is the plant's V_h, which paper() also
+  // gives the controller's approach command.
+  plant::InitialConditions initial{};
   double communication_step = 1e-3;  // s
   // > 0: a finer communication step while either hand is in contact at the communication point;
   // communication_step must be a whole multiple of it. 0: off.
@@ -29,7 +29,7 @@ struct Scenario {
   void propagate_geometry();
   contact::BaseGeometry base_geometry() const { return {plant.base.width, plant.base.depth}; }
   void validate() const;  // every part's validate(), plus the step; throws std::invalid_argument
-  plant::PlantState initial_state() const;
+  plant::PlantState initial_state() const { return plant::initial_state(plant, initial); }
 };
 
 }  // namespace dualcap::direct

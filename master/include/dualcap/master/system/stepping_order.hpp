@@ -1,7 +1,7 @@
 // The order in which the units of a system step, derived from the couplings and each FMU's
 // ModelStructure, and the order in which couplings are propagated during initialization.
 //
-// Sample and hold (NOTES.md section 6): under FMI 2.0 a unit whose output depends directly on
+// Sample and hold (docs/MODEL.md §6): under FMI 2.0 a unit whose output depends directly on
 // an input computes that output in fmi2DoStep from the inputs set before the step and holds it
 // (get-after-set without a step is forbidden outside initialization mode). Its consumers must
 // therefore step after it. An output that depends on no input (a state) is valid at t_n before

@@ -1,4 +1,4 @@
-// The paper's statements (Sec. 6.1-6.2, NOTES.md §5) evaluated on one sweep over the paper's
+// The paper's statements (Sec. 6.1-6.2, docs/MODEL.md §5) evaluated on one sweep over the paper's
 // grid: the three cases (read at their grid points) and the trends over V_h, K_h and theta_h.
 // Each verdict follows a rule written next to the statement in statements.cpp, so the same
 // numbers always give the same verdict.

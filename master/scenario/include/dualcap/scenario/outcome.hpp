@@ -1,4 +1,4 @@
-// The outcome rules of the parametric analysis (Sec. 6.2, NOTES.md §5), implemented once and
+// The outcome rules of the parametric analysis (Sec. 6.2, docs/MODEL.md §5), implemented once and
 // applied identically to single cases and to sweeps, whatever path produced the signals.
 #pragma once
 

@@ -1,7 +1,16 @@
 // The names under which a case or a sweep sets a parameter (--set NAME=VALUE, grid files,
 // Monte Carlo distributions), declared once in one table: name, unit, kind, description and
 // how to read and write it on a RunSpec. Everything else (parsing, the listing, the errors,
-// the sweep columns) is derived from the table.
+// the sweep columns, the FMU engine's start values) is derived from the table.
+//
+// The names are the capture system's own (component.variable, as `dualcap info build/capture.ssp`
+// and the .ssd show them), in the FMU's unit, plus:
+//  - run-level names (run.*): the communication step, the end time and the outcome thresholds;
+//  - aliases: convenience names that set several system variables at once (V_h, both arms'
+//    links), listed with what they expand to.
+// A physical parameter that two units declare (the robot's geometry in plant and controller,
+// the radii and base size in contact) is one row under the plant's name; the other copies are
+// its mirrors, accepted as names of the same row and always set together.
 #pragma once
 
 #include <functional>
@@ -20,13 +29,23 @@ enum class ValueKind {
   boolean,  // 0 or 1 (also written false / true)
 };
 
+enum class Scope {
+  system,  // a variable of the capture system (name = component.variable), and its mirrors
+  run,     // of the run, not of a unit (run.step, run.end_time, run.reach_limit, ...)
+  alias,   // sets several system variables (`writes`) at once
+};
+
 struct Parameter {
-  std::string name;         // "contact.stiffness"
-  std::string unit;         // "N/m"; "deg" where the table converts to the units' radians
+  std::string name;         // "contact.contact.stiffness"
+  std::string unit;         // "N/m", the FMU variable's unit ("deg" where the library keeps radians)
   ValueKind kind = ValueKind::real;
   std::string description;
   std::function<double(const RunSpec&)> get;
   std::function<void(RunSpec&, double)> set;  // value in `unit`; keeps shared geometry consistent
+  Scope scope = Scope::system;
+  // The system variables this value goes to on the FMU path: the name and its mirrors (system);
+  // the expansion (alias, informational: its system rows carry the values); none (run).
+  std::vector<std::string> writes;
 };
 
 class ParameterTable {
@@ -34,10 +53,13 @@ class ParameterTable {
   explicit ParameterTable(std::vector<Parameter> parameters);
 
   [[nodiscard]] std::span<const Parameter> parameters() const noexcept { return parameters_; }
+  // By name, or by the name of a mirror (controller.arm1.link3.length is plant.arm1.link3.length).
   [[nodiscard]] const Parameter* find(std::string_view name) const noexcept;
-  // Throws std::invalid_argument "unknown parameter "NAME" (known: a, b, ...)".
+  // Throws std::invalid_argument "unknown parameter "NAME" (known: a, b, ...)", or for a name of
+  // an earlier release, "parameter "OLD" is now "NEW"".
   [[nodiscard]] const Parameter& at(std::string_view name) const;
-  // One line per parameter: name, unit, kind, the value in `defaults`, description.
+  // One line per parameter: name, unit, kind, the value in `defaults`, description; mirrors and
+  // alias expansions on a line of their own below.
   [[nodiscard]] std::string listing(const RunSpec& defaults) const;
 
  private:
