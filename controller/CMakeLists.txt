@@ -1,5 +1,6 @@
 add_library(dualcap_controller STATIC
   src/path_tracking.cpp
+  src/grasp.cpp
   src/capture_sequence.cpp
   src/controller_parameters.cpp
   src/capture_controller.cpp

@@ -72,15 +72,25 @@ plant::JointVector resolve_joint_rates(const JStar& jstar, const Eigen::PartialP
   return jstar.transpose() * a.ldlt().solve(rhs);
 }
 
+// The arm the target moves towards: the larger component of v_t along the direction to the tip.
+int arm_ahead(const BodyState2& target, const std::array<Vec2, 2>& tips) {
+  const double towards1 = target.velocity.dot(tips[0] - target.position);
+  const double towards2 = target.velocity.dot(tips[1] - target.position);
+  return towards2 > towards1 ? 1 : 0;
+}
+
 }  // namespace
 
 CaptureController::CaptureController(const plant::PlantParameters& plant,
                                      const ControllerParameters& params)
-    : model_(plant), params_(validated(params)) {}
+    : model_(plant), params_(validated(params)), sequence_(params_.grasp) {}
 
 const ControllerOutputs& CaptureController::step(const ControllerInputs& in) {
   model_.evaluate(in.q, in.qdot, kin_);
-  out_.sequence = sequence_.update(in.in_contact[0], in.in_contact[1]);
+  const BodyState2 base{in.q.head<2>(), in.q[2], in.qdot.head<2>(), in.qdot[2]};
+  out_.relative = relative_motion(base, in.target);
+  const std::array<Vec2, 2> tips{kin_.tips[0].pose_twist.position, kin_.tips[1].pose_twist.position};
+  out_.sequence = sequence_.update({in.time, in.in_contact, out_.relative, arm_ahead(in.target, tips)});
   const SequenceState& seq = out_.sequence;
 
   // Desired hand velocities v_h^{k,d}; the hand angular rates are always commanded zero.
@@ -102,8 +112,17 @@ const ControllerOutputs& CaptureController::step(const ControllerInputs& in) {
       out_.confluence_point = track.confluence_point;
       break;
     }
-    case Phase::contact:   // Sec. 4.2 (3): both hands hold
-    case Phase::captured:  // Sec. 4.2 (6)
+    case Phase::grasp:     // both hands touch: close in on the target, moving with it
+    case Phase::captured:  // Sec. 4.2 (5): the grasp is kept
+      if (params_.grasp.rule == CaptureRule::simultaneous_touch) break;  // the earlier reading: hold
+      for (std::size_t k = 0; k < 2; ++k) {
+        const Vec2 inwards = in.target.position - tips[k];
+        const double distance = inwards.norm();
+        v_d[k] = in.target.velocity;
+        if (distance > 0.0) v_d[k] += (params_.grasp.squeeze_speed / distance) * inwards;
+      }
+      break;
+    case Phase::contact:  // Sec. 4.2 (3): both hands hold
       break;
   }
 

@@ -11,6 +11,7 @@ void ControllerParameters::validate() const {
   } catch (const FieldError& e) {
     throw e.prefixed("tracking.");
   }
+  grasp.validate();
   using namespace detail;
   require_non_negative("", "approach_speed", approach_speed);
   require_positive("", "joint_rate_gain", joint_rate_gain);

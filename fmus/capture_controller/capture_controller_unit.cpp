@@ -20,8 +20,8 @@ constexpr const char* kBodyWords[] = {"Position x", "Position y", "Angle", "Velo
                                       "Angular velocity"};
 
 const char* phase_name(int phase) {
-  static constexpr const char* kNames[] = {"approach", "contact", "tracking", "captured"};
-  return phase >= 0 && phase < 4 ? kNames[phase] : "?";
+  static constexpr const char* kNames[] = {"approach", "contact", "tracking", "captured", "grasp"};
+  return phase >= 0 && phase < 5 ? kNames[phase] : "?";
 }
 
 }  // namespace
@@ -71,6 +71,22 @@ CaptureControllerUnit::CaptureControllerUnit()
   parameter("control.max_hand_speed", max_hand_speed_, d.tracking.max_hand_speed, "m/s",
             "Cap on the tracking hand speed of Eq. (19)")
       .check(Check::positive).library_field("tracking.max_hand_speed");
+  // The capture (docs/MODEL.md §5.4): one definition, shared with the outcome rules.
+  parameter("capture.rule", capture_rule_, static_cast<int>(d.grasp.rule),
+            "0: both hands in contact in one step (the earlier reading); 1: a held grasp")
+      .min(0).max(1).library_field("grasp.rule");
+  parameter("capture.hold_time", hold_time_, d.grasp.hold_time, "s",
+            "Both contacts held without a break at least this long (longer than one impact)")
+      .check(Check::non_negative).library_field("grasp.hold_time");
+  parameter("capture.squeeze_speed", squeeze_speed_, d.grasp.squeeze_speed, "m/s",
+            "While both hands touch: each closes in towards the target centre at this speed")
+      .check(Check::non_negative).library_field("grasp.squeeze_speed");
+  parameter("capture.max_relative_speed", max_relative_speed_, d.grasp.max_relative_speed, "m/s",
+            "Held: target centre velocity relative to the base frame below this")
+      .check(Check::positive).library_field("grasp.max_relative_speed");
+  parameter("capture.max_relative_spin", max_relative_spin_, d.grasp.max_relative_spin, "rad/s",
+            "Held: target spin relative to the base below this")
+      .check(Check::positive).library_field("grasp.max_relative_spin");
   declare_plant_parameters(plant_, false);
 
   // Input start values: the Table 2 configuration at rest, the target between the hands.
@@ -129,11 +145,12 @@ CaptureControllerUnit::CaptureControllerUnit()
           .depends_on(all_inputs);
     }
   }
-  output("phase", phase_, "Capture sequence: 0 approach, 1 contact, 2 tracking, 3 captured").depends_on(flags);
+  output("phase", phase_, "Capture sequence: 0 approach, 1 contact, 2 tracking, 3 captured, 4 grasp").depends_on(flags);
   output("tracking_arm", tracking_arm_, "Arm tracking the target path: 0 none, 1, 2").depends_on(flags);
   output("impacts1", impacts_[0], "Number of impacts of hand 1 so far").depends_on(flags);
   output("impacts2", impacts_[1], "Number of impacts of hand 2 so far").depends_on(flags);
-  output("captured", captured_, "Both hands in contact at once (Sec. 4.2, step 6)").depends_on(flags);
+  output("captured", captured_, "The capture is confirmed (capture.rule; Sec. 4.2, steps 5-6)").depends_on(flags);
+  output("failed_grasps", failed_grasps_, "Grasps that opened before they held").depends_on(flags);
   for (int k = 0; k < 2; ++k) {
     const std::string n = std::to_string(k + 1);
     discrete("manipulability" + n, manipulability_[k], "m2", "|det| of arm " + n + "'s block of J*")
@@ -174,10 +191,16 @@ controller::ControllerParameters CaptureControllerUnit::controller_parameters() 
   p.max_joint_torque = max_joint_torque_;
   p.singularity_damping = singularity_damping_;
   p.manipulability_threshold = manipulability_threshold_;
+  p.grasp.rule = static_cast<controller::CaptureRule>(capture_rule_);
+  p.grasp.hold_time = hold_time_;
+  p.grasp.squeeze_speed = squeeze_speed_;
+  p.grasp.max_relative_speed = max_relative_speed_;
+  p.grasp.max_relative_spin = max_relative_spin_;
   return p;
 }
 
-void CaptureControllerUnit::sample_inputs() {
+void CaptureControllerUnit::sample_inputs(double time) {
+  in_.time = time;
   for (int i = 0; i < 3; ++i) {
     in_.q[i] = base_[i];
     in_.qdot[i] = base_[3 + i];
@@ -206,6 +229,7 @@ void CaptureControllerUnit::publish(const controller::ControllerOutputs& out) {
   phase_ = static_cast<int>(out.sequence.phase);
   tracking_arm_ = out.sequence.tracking_arm + 1;  // -1, 0, 1 -> 0 none, 1, 2
   captured_ = out.sequence.phase == controller::Phase::captured;
+  failed_grasps_ = out.sequence.failed_grasps;
   confluence_x_ = out.confluence_point.x();
   confluence_y_ = out.confluence_point.y();
 }
@@ -215,13 +239,13 @@ void CaptureControllerUnit::build() { controller_.emplace(plant_, controller_par
 void CaptureControllerUnit::update_initial_outputs() {
   // A preview from the inputs as set: the sequence is only committed by fmi2DoStep.
   controller::CaptureController preview(plant_, controller_parameters());  // validates
-  sample_inputs();
+  sample_inputs(experiment_start_);
   publish(preview.step(in_));
 }
 
 void CaptureControllerUnit::exit_initialization() {
   build();
-  sample_inputs();
+  sample_inputs(experiment_start_);
   const controller::SequenceState before = controller_->sequence_state();
   publish(controller_->step(in_));
   controller_->set_sequence_state(before);
@@ -229,7 +253,7 @@ void CaptureControllerUnit::exit_initialization() {
 
 fmu::StepOutcome CaptureControllerUnit::do_step(double time, double step) {
   const int phase_before = phase_;
-  sample_inputs();  // sample at the start of the step; torques held until the next one
+  sample_inputs(time);  // sample at the start of the step; torques held until the next one
   publish(controller_->step(in_));  // Sec. 4.2 sequence, Eqs. (10)-(22), rate control, servo
   if (phase_ != phase_before && logging(fmu::LogCategory::events)) {
     log(fmu::LogCategory::events, std::string("phase ") + phase_name(phase_before) + " -> " +
@@ -257,6 +281,10 @@ void CaptureControllerUnit::capture_internal_state() {
     internal_.was_in_contact[k] = s.was_in_contact[k] ? 1 : 0;
     internal_.impacts[k] = s.impacts[k];
   }
+  internal_.grasp_holding = s.grasp.holding ? 1 : 0;
+  internal_.grasp_confirmed = s.grasp.confirmed ? 1 : 0;
+  internal_.grasp_since = s.grasp.since;
+  internal_.failed_grasps = s.failed_grasps;
 }
 
 void CaptureControllerUnit::restore_internal_state() {
@@ -273,6 +301,8 @@ void CaptureControllerUnit::restore_internal_state() {
     s.was_in_contact[k] = internal_.was_in_contact[k] != 0;
     s.impacts[k] = static_cast<int>(internal_.impacts[k]);
   }
+  s.grasp = {internal_.grasp_holding != 0, internal_.grasp_since, internal_.grasp_confirmed != 0};
+  s.failed_grasps = static_cast<int>(internal_.failed_grasps);
   controller_->set_sequence_state(s);
 }
 

@@ -18,6 +18,7 @@ class CaptureControllerUnit final : public RobotUnit {
  public:
   CaptureControllerUnit();
 
+  void setup_experiment(const fmu::Experiment& e) override { experiment_start_ = e.start_time; }
   void update_initial_outputs() override;
   void exit_initialization() override;
   fmu::StepOutcome do_step(double time, double step) override;
@@ -30,10 +31,12 @@ class CaptureControllerUnit final : public RobotUnit {
     std::int64_t built = 0;
     std::int64_t phase = 0, tracking_arm = -1, last_contact_arm = -1;
     std::array<std::int64_t, 2> was_in_contact{}, impacts{};
+    std::int64_t grasp_holding = 0, grasp_confirmed = 0, failed_grasps = 0;
+    double grasp_since = 0.0;
   };
 
   controller::ControllerParameters controller_parameters() const;
-  void sample_inputs();
+  void sample_inputs(double time);
   void publish(const controller::ControllerOutputs& out);
   void build();
 
@@ -43,6 +46,8 @@ class CaptureControllerUnit final : public RobotUnit {
   double confluence_offset_ = 0, joint_rate_gain_ = 0, max_joint_torque_ = 0;
   double singularity_damping_ = 0, manipulability_threshold_ = 0;
   double rest_speed_ = 0, rest_velocity_ = 0, max_hand_speed_ = 0;
+  int capture_rule_ = 0;
+  double hold_time_ = 0, squeeze_speed_ = 0, max_relative_speed_ = 0, max_relative_spin_ = 0;
   // Inputs
   std::array<double, 6> base_{};  // x, y, theta, vx, vy, omega
   std::array<std::array<double, plant::kLinksPerArm>, plant::kArms> q_{}, qd_{};
@@ -50,13 +55,14 @@ class CaptureControllerUnit final : public RobotUnit {
   std::array<bool, 2> contact_{};
   // Outputs
   std::array<std::array<double, plant::kLinksPerArm>, plant::kArms> tau_{}, qd_cmd_{};
-  int phase_ = 0, tracking_arm_ = 0;
+  int phase_ = 0, tracking_arm_ = 0, failed_grasps_ = 0;
   std::array<int, 2> impacts_{};
   bool captured_ = false;
   std::array<double, 2> manipulability_{}, effective_manipulability_{};
   double confluence_x_ = 0, confluence_y_ = 0;
   std::array<std::array<double, 2>, 2> hand_cmd_{};
 
+  double experiment_start_ = 0.0;  // the time of the initial outputs (the grasp's clock)
   std::optional<controller::CaptureController> controller_;
   controller::ControllerInputs in_;
   Internal internal_{};

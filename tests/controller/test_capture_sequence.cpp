@@ -1,11 +1,13 @@
-// Capture sequence (Sec. 4.2): alternation of the arms, impact counting, capture only with both
-// hands in contact in the same step, and a copyable state.
+// Capture sequence (Sec. 4.2): alternation of the arms, impact counting and a copyable state,
+// under the earlier capture rule (both hands in contact in one step) and the held grasp.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 #include <vector>
 
 #include "dualcap/controller/capture_sequence.hpp"
+#include "dualcap/field_error.hpp"
 
 namespace dualcap::controller {
 namespace {
@@ -14,13 +16,34 @@ struct Flags {
   bool arm1, arm2;
 };
 
-SequenceState run(CaptureSequence& seq, const std::vector<Flags>& steps) {
+constexpr double kStep = 1e-3;
+const GraspParameters kSimultaneous{.rule = CaptureRule::simultaneous_touch};
+
+// A sequence driven at 1 ms communication points; the tests of the alternation use the earlier
+// capture rule, under which a step with both contacts is the capture.
+class Sequence {
+ public:
+  explicit Sequence(const GraspParameters& grasp = kSimultaneous) : seq_(grasp) {}
+  const SequenceState& update(bool a, bool b, RelativeMotion relative = {}, int arm_ahead = 0) {
+    const SequenceInputs in{static_cast<double>(n_++) * kStep, {a, b}, relative, arm_ahead};
+    return seq_.update(in);
+  }
+  const SequenceState& state() const { return seq_.state(); }
+  void set_state(const SequenceState& s) { seq_.set_state(s); }
+  bool operator==(const Sequence&) const = delete;
+
+ private:
+  CaptureSequence seq_;
+  long n_ = 0;
+};
+
+SequenceState run(Sequence& seq, const std::vector<Flags>& steps) {
   for (const Flags& f : steps) seq.update(f.arm1, f.arm2);
   return seq.state();
 }
 
 TEST(CaptureSequence, ApproachesUntilTheFirstTouch) {
-  CaptureSequence seq;
+  Sequence seq;
   EXPECT_EQ(seq.state().phase, Phase::approach);
   for (int i = 0; i < 10; ++i) EXPECT_EQ(seq.update(false, false).phase, Phase::approach);
   EXPECT_EQ(seq.state().impacts, (std::array<int, 2>{0, 0}));
@@ -28,7 +51,7 @@ TEST(CaptureSequence, ApproachesUntilTheFirstTouch) {
 }
 
 TEST(CaptureSequence, AlternatesTheTrackingArmAndCountsImpacts) {
-  CaptureSequence seq;
+  Sequence seq;
   int expected_tracker = -1;
   std::array<int, 2> expected_impacts{0, 0};
   // Arm 1 (index 0) hits first, then the arms alternate: 0, 1, 0, 1, ...
@@ -53,7 +76,7 @@ TEST(CaptureSequence, AlternatesTheTrackingArmAndCountsImpacts) {
 }
 
 TEST(CaptureSequence, SameArmHittingAgainKeepsTheOtherArmTracking) {
-  CaptureSequence seq;
+  Sequence seq;
   const SequenceState s = run(seq, {{false, true}, {false, false}, {false, true}, {false, false}});
   EXPECT_EQ(s.phase, Phase::tracking);
   EXPECT_EQ(s.tracking_arm, 0);
@@ -61,7 +84,7 @@ TEST(CaptureSequence, SameArmHittingAgainKeepsTheOtherArmTracking) {
 }
 
 TEST(CaptureSequence, HandOverInOneStepThenTheFirstArmTracks) {
-  CaptureSequence seq;
+  Sequence seq;
   // Arm 0 releases in the very step arm 1 touches: never both at once, so no capture.
   SequenceState s = run(seq, {{true, false}, {false, true}});
   EXPECT_EQ(s.phase, Phase::contact);
@@ -72,7 +95,7 @@ TEST(CaptureSequence, HandOverInOneStepThenTheFirstArmTracks) {
 }
 
 TEST(CaptureSequence, CaptureNeedsBothContactsInTheSameStep) {
-  CaptureSequence seq;
+  Sequence seq;
   SequenceState s = run(seq, {{true, false}, {false, false}, {false, true}, {false, false}});
   EXPECT_NE(s.phase, Phase::captured);
   s = run(seq, {{false, true}, {true, true}});
@@ -84,7 +107,7 @@ TEST(CaptureSequence, CaptureNeedsBothContactsInTheSameStep) {
 }
 
 TEST(CaptureSequence, SimultaneousFirstTouchIsCapture) {
-  CaptureSequence seq;
+  Sequence seq;
   const SequenceState& s = seq.update(true, true);
   EXPECT_EQ(s.phase, Phase::captured);
   EXPECT_EQ(s.impacts, (std::array<int, 2>{1, 1}));
@@ -94,7 +117,7 @@ TEST(CaptureSequence, RandomFlagsKeepTheInvariants) {
   std::mt19937 rng(7);
   std::bernoulli_distribution touch(0.3);
   for (int trial = 0; trial < 200; ++trial) {
-    CaptureSequence seq;
+    Sequence seq;
     std::array<bool, 2> prev{false, false};
     std::array<int, 2> edges{0, 0};
     int last_release = -1;
@@ -128,18 +151,19 @@ TEST(CaptureSequence, IsCopyableAndItsStateRoundTrips) {
                                   {false, false}, {false, true}, {false, false}, {true, false}};
   const std::vector<Flags> rest{{false, false}, {false, false}, {false, true}, {false, false},
                                 {true, false},  {true, true},   {false, false}};
-  CaptureSequence original;
+  Sequence original;
   run(original, script);
   const SequenceState saved = original.state();
 
-  CaptureSequence copy = original;  // value semantics
-  CaptureSequence restored;
+  Sequence copy = original;  // value semantics
+  Sequence restored;
   restored.set_state(saved);
   EXPECT_EQ(restored.state(), saved);
 
   for (const Flags& f : rest) {
     const SequenceState a = original.update(f.arm1, f.arm2);
     EXPECT_EQ(copy.update(f.arm1, f.arm2), a);
+    // The restored sequence has its own clock: the earlier rule does not read it.
     EXPECT_EQ(restored.update(f.arm1, f.arm2), a);
   }
   EXPECT_EQ(original.state().phase, Phase::captured);
@@ -147,6 +171,98 @@ TEST(CaptureSequence, IsCopyableAndItsStateRoundTrips) {
   copy.set_state(saved);
   EXPECT_NE(copy.state(), original.state());
   EXPECT_EQ(copy.state(), saved);
+}
+
+// ---- The held grasp (docs/MODEL.md §5.4)
+
+const GraspParameters kGrasp{};  // the defaults: held grasp, 0.25 s
+const RelativeMotion kAtRest{0.001, 0.02};
+const RelativeMotion kSliding{0.001, 0.5};  // still spinning on the hands
+
+// n communication points with both hands in contact.
+SequenceState hold(Sequence& seq, int n, RelativeMotion relative) {
+  for (int i = 0; i < n; ++i) seq.update(true, true, relative);
+  return seq.state();
+}
+
+TEST(CaptureSequenceGrasp, BothHandsTouchingIsAGraspThatHoldsAfterTheHoldTimeAtRest) {
+  Sequence seq(kGrasp);
+  seq.update(true, false);  // hand 1 touches (t = 0)
+  EXPECT_EQ(seq.update(true, true, kAtRest).phase, Phase::grasp);  // t = 1 ms: both: grasp from here
+  const int points = static_cast<int>(std::lround(kGrasp.hold_time / kStep));
+  EXPECT_EQ(hold(seq, points - 1, kAtRest).phase, Phase::grasp) << "0.249 s is not yet the hold time";
+  EXPECT_EQ(hold(seq, 1, kAtRest).phase, Phase::captured) << "0.25 s of both contacts, the target at rest";
+  EXPECT_TRUE(seq.state().grasp.confirmed);
+  EXPECT_EQ(seq.state().failed_grasps, 0);
+  // Terminal.
+  EXPECT_EQ(run(seq, {{false, false}, {true, false}}).phase, Phase::captured);
+}
+
+TEST(CaptureSequenceGrasp, AGraspIsNotConfirmedWhileTheTargetMovesOnTheHands) {
+  Sequence seq(kGrasp);
+  EXPECT_EQ(hold(seq, 600, kSliding).phase, Phase::grasp) << "0.6 s held, but spinning at 0.5 rad/s";
+  EXPECT_EQ(hold(seq, 1, RelativeMotion{0.02, 0.0}).phase, Phase::grasp) << "sliding at 20 mm/s";
+  EXPECT_EQ(hold(seq, 1, kAtRest).phase, Phase::captured) << "at rest on the robot, long since held";
+}
+
+TEST(CaptureSequenceGrasp, AGraspThatOpensReturnsToRepeatedImpacts) {
+  Sequence seq(kGrasp);
+  hold(seq, 100, kAtRest);  // 0.1 s: a bounce on both hands, shorter than the hold time
+  SequenceState s = seq.update(false, true);  // hand 1 leaves first
+  EXPECT_EQ(s.phase, Phase::contact) << "hand 2 still touches: both hands hold";
+  EXPECT_EQ(s.failed_grasps, 1);
+  EXPECT_FALSE(s.grasp.holding);
+  s = seq.update(false, false);
+  EXPECT_EQ(s.phase, Phase::tracking);
+  EXPECT_EQ(s.tracking_arm, 0) << "the arm that did not release last tracks";
+  // A new double touch starts a new grasp with a fresh hold time.
+  hold(seq, 200, kAtRest);
+  EXPECT_EQ(seq.state().phase, Phase::grasp);
+  EXPECT_EQ(hold(seq, 60, kAtRest).phase, Phase::captured);
+}
+
+TEST(CaptureSequenceGrasp, WhenBothContactsEndTogetherTheArmTheTargetMovesTowardsTracks) {
+  for (const int ahead : {0, 1}) {
+    Sequence seq(kGrasp);
+    hold(seq, 50, kAtRest);
+    const SequenceState& s = seq.update(false, false, {}, ahead);
+    EXPECT_EQ(s.phase, Phase::tracking);
+    EXPECT_EQ(s.tracking_arm, ahead);
+    EXPECT_EQ(s.failed_grasps, 1);
+  }
+}
+
+TEST(CaptureSequenceGrasp, TheEarlierRuleCapturesAtTheFirstStepWithBothContacts) {
+  Sequence held(kGrasp), simultaneous(kSimultaneous);
+  EXPECT_EQ(held.update(true, true, kSliding).phase, Phase::grasp);
+  EXPECT_EQ(simultaneous.update(true, true, kSliding).phase, Phase::captured);
+}
+
+TEST(GraspConfirmation, RelativeMotionIsTheTargetInTheBaseFrame) {
+  // A base spinning at 0.4 rad/s carries the point 0.3 m ahead of it at 0.12 m/s sideways: a
+  // target moving and spinning exactly so is at rest on the robot.
+  const BodyState2 base{{0.0, 0.0}, 0.0, {0.01, 0.0}, 0.4};
+  const BodyState2 target{{0.0, 0.3}, 1.0, {0.01 - 0.12, 0.0}, 0.4};
+  const RelativeMotion r = relative_motion(base, target);
+  EXPECT_NEAR(r.speed, 0.0, 1e-15);
+  EXPECT_NEAR(r.spin, 0.0, 1e-15);
+  const RelativeMotion spinning = relative_motion(base, {{0.0, 0.3}, 0.0, {0.0, 0.0}, 3.0});
+  EXPECT_NEAR(spinning.spin, 2.6, 1e-15);
+  EXPECT_NEAR(spinning.speed, std::hypot(0.11, 0.0), 1e-15);
+}
+
+TEST(GraspConfirmation, ParametersAreCheckedNamingTheField) {
+  GraspParameters p;
+  p.hold_time = -1.0;
+  EXPECT_THROW(p.validate(), FieldError);
+  p = {};
+  p.max_relative_spin = 0.0;
+  try {
+    p.validate();
+    FAIL() << "no error";
+  } catch (const FieldError& e) {
+    EXPECT_EQ(e.field(), "grasp.max_relative_spin");
+  }
 }
 
 }  // namespace

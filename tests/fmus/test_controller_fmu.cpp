@@ -160,15 +160,42 @@ TEST(ControllerFmu, ApproachCommandsAndServoLaw) {
     }
   }
   EXPECT_GT(s.real("manipulability1"), 1e-3);
-  // Both hands in contact in one step: captured, terminal.
+  // Both hands in contact: the grasp (phase 4); each hand closes in towards the target centre
+  // at capture.squeeze_speed (0.02 m/s) on top of the target's velocity.
   s.set_bool("contact1", true);
   s.set_bool("contact2", true);
   ASSERT_EQ(s.step(kStep, kStep), fmi2OK);
+  EXPECT_FALSE(s.boolean("captured"));
+  EXPECT_EQ(s.integer("phase"), 4);
+  for (int k = 1; k <= 2; ++k) {
+    const std::string hand = "hand" + std::to_string(k);
+    const double rx = s.real(hand + ".vx_cmd") - s.real("target.vx"), ry = s.real(hand + ".vy_cmd") - s.real("target.vy");
+    EXPECT_NEAR(std::hypot(rx, ry), 0.02, 1e-12) << hand;
+    // Towards the target centre: hand 1 is left of it, hand 2 right.
+    EXPECT_EQ(rx > 0.0, k == 1) << hand;
+  }
+  // A contact that opens before the hold time: the grasp failed, counted, back to impacts.
+  s.set_bool("contact1", false);
+  ASSERT_EQ(s.step(2 * kStep, kStep), fmi2OK);
+  EXPECT_EQ(s.integer("phase"), 1);
+  EXPECT_EQ(s.integer("failed_grasps"), 1);
+}
+
+TEST(ControllerFmu, TheEarlierCaptureRuleCapturesAtTheFirstStepWithBothContacts) {
+  const LoadedFmu fmu(DUALCAP_CONTROLLER_FMU);
+  Slave s(fmu, "controller");
+  ASSERT_EQ(s.setup(), fmi2OK);
+  ASSERT_EQ(s.enter_init(), fmi2OK);
+  ASSERT_EQ(s.set_int("capture.rule", 0), fmi2OK);
+  ASSERT_EQ(s.exit_init(), fmi2OK);
+  s.set_bool("contact1", true);
+  s.set_bool("contact2", true);
+  ASSERT_EQ(s.step(0.0, kStep), fmi2OK);
   EXPECT_TRUE(s.boolean("captured"));
   EXPECT_EQ(s.integer("phase"), 3);
   s.set_bool("contact1", false);
-  ASSERT_EQ(s.step(2 * kStep, kStep), fmi2OK);
-  EXPECT_TRUE(s.boolean("captured"));
+  ASSERT_EQ(s.step(kStep, kStep), fmi2OK);
+  EXPECT_TRUE(s.boolean("captured")) << "terminal";
 }
 
 TEST(ControllerFmu, SequenceStateIsPartOfTheFmuState) {

@@ -78,17 +78,16 @@ TEST(ReproduceCommand, SweepsCasesAndAReportThatMatchesTheTables) {
       EXPECT_TRUE(std::filesystem::exists(out / variant / c / "summary.json")) << variant << "/" << c;
     }
   }
-  // What we get (REPRODUCTION.md explains it): with Table 2 as printed every run is a capture at
-  // the first, bilateral contact, so Cases 1 and 2 are not reproduced and Case 3 only partly
-  // (captured, at 0.18 s instead of about 4 s); the off-centre start gives repeated impacts and
-  // Case 3's capture after them within the paper's time.
-  EXPECT_NE(summary_row(report, "table2").find("| 27 / 0 / 0 | 27 | – | ✗ | ✗ | ~ | ✗ |"), std::string::npos)
+  // What we get (REPRODUCTION.md explains it): under the held grasp no run of Table 2 is captured
+  // at the first, bilateral contact; Case 3 is captured after repeated, alternating impacts within
+  // the paper's time (3.79 s, about 4 s), the capture statement's mechanism.
+  EXPECT_NE(summary_row(report, "table2").find("| `table2` | 6 / 0 / 21 | 0 | – |"), std::string::npos)
       << summary_row(report, "table2");
-  const VariantResult offset = evaluate(Variant{}, read_sweep_results(offset_table), 0.0);
-  EXPECT_EQ(offset.findings[2].key, "Case 3");
-  EXPECT_EQ(offset.findings[2].verdict, Verdict::reproduced) << offset.findings[2].ours;
-  EXPECT_EQ(offset.findings[3].key, "repeated impacts");
-  EXPECT_EQ(offset.findings[3].verdict, Verdict::reproduced) << offset.findings[3].ours;
+  const VariantResult table2 = evaluate(Variant{}, read_sweep_results(baseline), 0.0);
+  EXPECT_EQ(table2.findings[2].key, "Case 3");
+  EXPECT_EQ(table2.findings[2].verdict, Verdict::reproduced) << table2.findings[2].ours;
+  EXPECT_EQ(table2.findings[3].key, "repeated impacts");
+  EXPECT_EQ(table2.findings[3].verdict, Verdict::reproduced) << table2.findings[3].ours;
   EXPECT_NE(report.find("## What differs from the paper"), std::string::npos);
   EXPECT_NE(report.find("### `target_dx_p10mm`"), std::string::npos);
 

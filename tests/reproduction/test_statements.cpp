@@ -13,7 +13,7 @@ using scenario::Outcome;
 namespace {
 
 RunResult run(double theta, double k, double v, Outcome outcome, double time = 1.0, std::array<int, 2> impacts = {2, 2},
-              std::string reason = "") {
+              scenario::Reason reason = scenario::Reason::none) {
   RunResult r;
   r.tracking_angle_deg = theta;
   r.speed_ratio = k;
@@ -21,7 +21,8 @@ RunResult run(double theta, double k, double v, Outcome outcome, double time = 1
   r.outcome = outcome;
   r.decided_time = time;
   r.impacts = impacts;
-  r.reason = reason.empty() ? std::string(scenario::to_string(outcome)) : reason;
+  r.reason_kind = reason;
+  r.reason = "(words for people: no code reads them)";
   return r;
 }
 
@@ -43,9 +44,9 @@ void add(SweepResults& s, int n, double theta, double k, double v, Outcome outco
 
 TEST(Statements, CaseOneNeedsAnEscapeByAnArmAtAboutFourteenSeconds) {
   SweepResults s;
-  s.runs.push_back(run(80, 13, 0.1, Outcome::escape, 13.0, {5, 4}, "arm 1 singular at t = 13.000 s"));
+  s.runs.push_back(run(80, 13, 0.1, Outcome::escape, 13.0, {5, 4}, scenario::Reason::arm_singular));
   EXPECT_EQ(verdict_of(s, "Case 1"), Verdict::reproduced);
-  s.runs[0].reason = "no capture by the end time t = 30.000 s";
+  s.runs[0].reason_kind = scenario::Reason::end_time;
   s.runs[0].decided_time = 30.0;
   EXPECT_EQ(verdict_of(s, "Case 1"), Verdict::partly);
   s.runs[0].outcome = Outcome::capture;
@@ -131,24 +132,27 @@ TEST(Statements, RepeatedImpactsAndTheTallies) {
   s.runs.push_back(run(65, 7, 0.1, Outcome::capture, 0.4, {1, 1}));
   s.runs.push_back(run(65, 7, 0.1, Outcome::capture, 0.4, {1, 1}));
   s.runs.push_back(run(65, 9, 0.2, Outcome::capture, 3.0, {3, 2}));
-  s.runs.push_back(run(80, 9, 0.2, Outcome::escape, 30.0, {2, 1}, "no capture by the end time t = 30.000 s"));
-  s.runs.push_back(run(80, 9, 0.2, Outcome::escape, 12.0, {2, 1}, "arm 2 singular at t = 12.000 s"));
-  s.runs.push_back(run(80, 9, 0.2, Outcome::escape, 9.0, {2, 1}, "target out of reach at t = 9.000 s (0.601 m ...)"));
+  s.runs.push_back(run(80, 9, 0.2, Outcome::escape, 30.0, {2, 1}, scenario::Reason::end_time));
+  s.runs.push_back(run(80, 9, 0.2, Outcome::escape, 12.0, {2, 1}, scenario::Reason::arm_singular));
+  s.runs.push_back(run(80, 9, 0.2, Outcome::escape, 9.0, {2, 1}, scenario::Reason::target_out_of_reach));
+  s.runs.push_back(run(80, 9, 0.2, Outcome::escape, 7.0, {2, 1}, scenario::Reason::arm_cannot_reach));
   RunResult failed;
   failed.failed = true;
   failed.tracking_angle_deg = 80;
   s.runs.push_back(failed);
   const Tallies t = tally(s);
   EXPECT_EQ(t.total.capture, 3);
-  EXPECT_EQ(t.total.escape, 3);
+  EXPECT_EQ(t.total.escape, 4);
   EXPECT_EQ(t.total.escapes_by_end_time, 1);
   EXPECT_EQ(t.total.escapes_out_of_reach, 1);
+  EXPECT_EQ(t.total.escapes_singular, 1);
+  EXPECT_EQ(t.total.escapes_cannot_reach, 1);
   EXPECT_EQ(t.total.failed, 1);
-  EXPECT_EQ(t.total.runs(), 7);
+  EXPECT_EQ(t.total.runs(), 8);
   EXPECT_EQ(t.total.first_contact_captures, 2);
   EXPECT_EQ(t.by_tracking_angle.at(65.0).capture, 3);
-  EXPECT_EQ(t.by_approach_speed.at(0.2).escape, 3);
-  EXPECT_EQ(t.by_speed_ratio.at(9.0).runs(), 4);
+  EXPECT_EQ(t.by_approach_speed.at(0.2).escape, 4);
+  EXPECT_EQ(t.by_speed_ratio.at(9.0).runs(), 5);
   EXPECT_EQ(verdict_of(s, "repeated impacts"), Verdict::partly);  // 1 of 3
   s.runs[0].impacts = {2, 1};
   EXPECT_EQ(verdict_of(s, "repeated impacts"), Verdict::reproduced);  // 2 of 3

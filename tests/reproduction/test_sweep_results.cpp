@@ -48,16 +48,18 @@ TEST(SweepResults, RefusesWhatIsNotASweepTable) {
     }
   };
   const std::string header =
-      "run_id,controller.control.tracking_angle,controller.control.speed_ratio,V_h,outcome,reason,capture_time,"
+      "run_id,controller.control.tracking_angle,controller.control.speed_ratio,V_h,outcome,reason_kind,arm,reason,capture_time,"
       "decided_time,end_time,impacts1,impacts2,final_target_omega,final_base_omega,max_normal_force,status,error,"
       "wall_time\n";
   expect_refusal("run_id,contact.contact.friction,outcome\n0,0.1,capture\n", "no column controller.control.tracking_angle");
-  expect_refusal(header + "0,65,7,0.25,captured,\"x\",0.1,0.1,0.1,1,1,3,0,1,ok,\"\",0.1\n", "unknown outcome");
-  expect_refusal(header + "0,65,seven,0.25,capture,\"x\",0.1,0.1,0.1,1,1,3,0,1,ok,\"\",0.1\n", "controller.control.speed_ratio");
-  expect_refusal(header + "0,65,7,0.25,capture,\"x\",0.1,0.1,0.1,one,1,3,0,1,ok,\"\",0.1\n", "impacts1");
+  expect_refusal(header + "0,65,7,0.25,captured,grasp_held,0,\"x\",0.1,0.1,0.1,1,1,3,0,1,ok,\"\",0.1\n", "unknown outcome");
+  expect_refusal(header + "0,65,seven,0.25,capture,grasp_held,0,\"x\",0.1,0.1,0.1,1,1,3,0,1,ok,\"\",0.1\n",
+                 "controller.control.speed_ratio");
+  expect_refusal(header + "0,65,7,0.25,capture,grasp_held,0,\"x\",0.1,0.1,0.1,one,1,3,0,1,ok,\"\",0.1\n", "impacts1");
+  expect_refusal(header + "0,65,7,0.25,capture,held,0,\"x\",0.1,0.1,0.1,1,1,3,0,1,ok,\"\",0.1\n", "unknown reason_kind");
   EXPECT_THROW((void)read_sweep_results(dir / "missing.csv"), std::runtime_error);
   // A failed run is read as failed, without its empty result fields.
-  support::write_text(dir / "sweep.csv", header + "0,65,7,0.25,,\"\",,,,,,,,,failed,\"boom\",0.1\n");
+  support::write_text(dir / "sweep.csv", header + "0,65,7,0.25,,,,\"\",,,,,,,,,failed,\"boom\",0.1\n");
   const SweepResults failed = read_sweep_results(dir / "sweep.csv");
   ASSERT_EQ(failed.runs.size(), 1u);
   EXPECT_TRUE(failed.runs[0].failed);

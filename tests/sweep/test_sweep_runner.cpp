@@ -41,16 +41,17 @@ TEST(Sweep, EachRowIsTheOutcomeOfItsParametersRunAlone) {
   ASSERT_EQ(lines.size(), 9u);
   const std::string& header = lines[0];
   EXPECT_EQ(header,
-            "run_id,controller.control.tracking_angle,controller.control.speed_ratio,V_h,outcome,reason,capture_time,"
+            "run_id,controller.control.tracking_angle,controller.control.speed_ratio,V_h,outcome,reason_kind,arm,reason,capture_time,"
             "decided_time,end_time,impacts1,impacts2,final_target_omega,final_base_omega,max_normal_force,status,error,"
             "wall_time");
   int captures = 0, escapes = 0;
   for (std::size_t i = 1; i < lines.size(); ++i) {
     const auto f = fields(lines[i]);
-    ASSERT_EQ(f.size(), 17u) << lines[i];
+    ASSERT_EQ(f.size(), 19u) << lines[i];
     EXPECT_EQ(std::stoul(f[0]), i - 1);  // sorted by run id
     // The same point run here, through the lead's API directly.
     direct::Scenario s = direct::Scenario::paper(std::stod(f[1]), std::stod(f[2]), std::stod(f[3]));
+    s.control.grasp.rule = controller::CaptureRule::simultaneous_touch;  // as the small sweep
     scenario::RunOptions options;
     options.rules.end_time = support::kSmallEndTime;
     const scenario::RunSummary expected = scenario::run_direct(s, options);

@@ -114,7 +114,8 @@ TEST(Trajectory, EveryPointReachesTheObserverAndSumsToTheSummary) {
 
 TEST(Trajectory, TheLastPointIsWrittenEvenOffTheOutputGrid) {
   ScratchDir dir("trajectory");
-  RunSpec spec = RunSpec::paper_case(*scenario::paper_case(3));  // stops at the capture, 0.183 s
+  RunSpec spec = RunSpec::paper_case(*scenario::paper_case(3));
+  spec.scenario.control.grasp.rule = controller::CaptureRule::simultaneous_touch;  // stops at 0.183 s
   TrajectoryCsv csv(dir / "t.csv", 0.05);
   DirectEngine engine;
   const auto summary = engine.run(spec, &csv);

@@ -63,6 +63,7 @@ void DirectSimulation::sample() {
   control_in_.q = x.robot_q();
   control_in_.qdot = x.robot_qdot();
   control_in_.target = target;
+  control_in_.time = signals_.time;
   signals_.control = controller_.step(control_in_);
   inputs_.joint_torque = signals_.control.joint_torque;
 }

@@ -41,7 +41,7 @@ Finding case_finding(const SweepResults& results, int number) {
     return run->decided_time >= paper_time / 1.5 && run->decided_time <= paper_time * 1.5;
   };
   if (number == 1) {
-    const bool by_arm = run->reason.find("end time") == std::string::npos;
+    const bool by_arm = run->reason_kind != scenario::Reason::end_time;
     f.verdict = by_arm && about(14.0) ? Verdict::reproduced : Verdict::partly;
   } else if (number == 3) {
     f.verdict = about(4.0) ? Verdict::reproduced : Verdict::partly;
@@ -218,8 +218,13 @@ Tallies tally(const SweepResults& results) {
         case Outcome::base_collision: ++each->base_collision; break;
         case Outcome::escape:
           ++each->escape;
-          if (r.reason.find("end time") != std::string::npos) ++each->escapes_by_end_time;
-          if (r.reason.find("out of reach") != std::string::npos) ++each->escapes_out_of_reach;
+          switch (r.reason_kind) {
+            case scenario::Reason::end_time: ++each->escapes_by_end_time; break;
+            case scenario::Reason::target_out_of_reach: ++each->escapes_out_of_reach; break;
+            case scenario::Reason::arm_singular: ++each->escapes_singular; break;
+            case scenario::Reason::arm_cannot_reach: ++each->escapes_cannot_reach; break;
+            default: break;
+          }
           break;
         case Outcome::undecided: ++each->failed; break;
       }

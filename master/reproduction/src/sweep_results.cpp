@@ -14,7 +14,7 @@ using scenario::Outcome;
 
 // Column indices of the fields the comparison reads, found once from the header.
 struct Columns {
-  std::size_t tracking_angle, speed_ratio, approach_speed, outcome, reason, decided_time, impacts1, impacts2,
+  std::size_t tracking_angle, speed_ratio, approach_speed, outcome, reason_kind, arm, reason, decided_time, impacts1, impacts2,
       final_target_omega, status;
 };
 
@@ -25,7 +25,7 @@ Columns find_columns(const std::vector<std::string>& header, const std::string& 
     return static_cast<std::size_t>(it - header.begin());
   };
   return {column("controller.control.tracking_angle"), column("controller.control.speed_ratio"), column("V_h"),
-          column("outcome"),   column("reason"),     column("decided_time"),
+          column("outcome"),   column("reason_kind"), column("arm"), column("reason"),     column("decided_time"),
           column("impacts1"),  column("impacts2"),   column("final_target_omega"),
           column("status")};
 }
@@ -77,6 +77,11 @@ SweepResults read_sweep_results(const std::filesystem::path& table) {
       const auto outcome = parse_outcome(f[c.outcome]);
       if (!outcome) throw std::runtime_error(where + ": unknown outcome \"" + f[c.outcome] + "\"");
       r.outcome = *outcome;
+      r.reason_kind = scenario::parse_reason(f[c.reason_kind]);
+      if (r.reason_kind == scenario::Reason::none) {
+        throw std::runtime_error(where + ": unknown reason_kind \"" + f[c.reason_kind] + "\"");
+      }
+      r.arm = parse<int>(f[c.arm], "arm", where);
       r.reason = f[c.reason];
       r.decided_time = parse<double>(f[c.decided_time], "decided_time", where);
       r.impacts = {parse<int>(f[c.impacts1], "impacts1", where), parse<int>(f[c.impacts2], "impacts2", where)};

@@ -11,23 +11,21 @@ RunSignals run_signals(const direct::StepSignals& s) {
   RunSignals r;
   r.outcome.time = s.time;
   r.outcome.base_distance = s.base_distance;
-  r.outcome.base_position = s.state.q.segment<2>(ix::base_x);
-  r.outcome.target_position = s.state.q.segment<2>(ix::target_x);
+  fill_plant_signals(s.state, r);
   for (int k = 0; k < plant::kArms; ++k) {
     r.outcome.in_contact[k] = s.contacts[k].in_contact;
-    r.outcome.elbow_angle[k] = s.state.q[ix::arm(k) + 1];
     r.normal_force[k] = s.contacts[k].normal_force;
   }
   r.impacts = s.control.sequence.impacts;
-  r.target_spin = s.state.qdot[ix::target_theta];
-  r.base_spin = s.state.qdot[ix::base_theta];
+  r.outcome.tracking_arm = s.control.sequence.tracking_arm;
+  r.outcome.confluence_point = s.control.confluence_point;
   return r;
 }
 
 RunSummary run_direct(const direct::Scenario& scenario, const RunOptions& options,
                       const StepObserver& observer) {
   direct::DirectSimulation sim(scenario, options.coupling);
-  RunSummarizer summarizer(options.rules);
+  RunSummarizer summarizer(options.rules, OutcomeModel::of(scenario.plant, scenario.control.grasp));
   // Half a tick of slack: the last point is the one that lands on the end time.
   const double tick = scenario.contact_step > 0.0 ? scenario.contact_step : scenario.communication_step;
   const double last_time = options.rules.end_time - 0.5 * tick;

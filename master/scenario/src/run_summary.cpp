@@ -5,6 +5,16 @@
 
 namespace dualcap::scenario {
 
+void fill_plant_signals(const plant::PlantState& state, RunSignals& r) {
+  namespace ix = plant::index;
+  r.outcome.base = {state.q.segment<2>(ix::base_x), state.q[ix::base_theta], state.qdot.segment<2>(ix::base_x),
+                    state.qdot[ix::base_theta]};
+  r.outcome.target = state.target();
+  for (int k = 0; k < plant::kArms; ++k) r.outcome.elbow_angle[k] = state.q[ix::arm(k) + 1];
+  r.target_spin = state.qdot[ix::target_theta];
+  r.base_spin = state.qdot[ix::base_theta];
+}
+
 bool RunSummarizer::update(const RunSignals& s) {
   if (!started_) {
     summary_.initial_target_spin = s.target_spin;
@@ -59,6 +69,7 @@ std::string to_json(const RunSummary& s) {
   const bool captured = s.verdict.outcome == Outcome::capture;
   std::string j = "{\n";
   j += "  \"outcome\": " + json_quoted(to_string(s.verdict.outcome)) + ",\n";
+  j += "  \"reason_kind\": " + json_quoted(to_string(s.verdict.reason_kind)) + ",\n";
   j += "  \"reason\": " + json_quoted(s.verdict.reason) + ",\n";
   j += "  \"decided_time\": " + number(s.verdict.time) + ",\n";
   j += "  \"capture_time\": " + (captured ? number(s.verdict.time) : std::string("null")) + ",\n";

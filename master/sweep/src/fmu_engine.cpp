@@ -46,10 +46,13 @@ constexpr std::array<const char*, 12> kPlantPositions{
 constexpr std::array<const char*, 12> kPlantRates{
     "plant.base.vx", "plant.base.vy", "plant.base.omega", "plant.arm1.qd[1]", "plant.arm1.qd[2]", "plant.arm1.qd[3]",
     "plant.arm2.qd[1]", "plant.arm2.qd[2]", "plant.arm2.qd[3]", "plant.target.vx", "plant.target.vy", "plant.target.omega"};
-constexpr std::array<const char*, 8> kUnitOutputs{
+constexpr std::array<const char*, 11> kUnitOutputs{
     "contact.contact1", "contact.contact2", "contact.normal_force1", "contact.normal_force2",
-    "contact.base_distance", "controller.phase", "controller.impacts1", "controller.impacts2"};
-enum UnitOutput { contact1, contact2, force1, force2, base_distance, phase, impacts1, impacts2 };
+    "contact.base_distance", "controller.phase", "controller.impacts1", "controller.impacts2",
+    "controller.tracking_arm", "controller.confluence.x", "controller.confluence.y"};
+enum UnitOutput {
+  contact1, contact2, force1, force2, base_distance, phase, impacts1, impacts2, tracking_arm, confluence_x, confluence_y
+};
 
 std::vector<std::string> recorded_names() {
   std::vector<std::string> names(kPlantPositions.begin(), kPlantPositions.end());
@@ -113,7 +116,7 @@ scenario::RunSummary FmuEngine::run(const RunSpec& spec, RunObserver* observer) 
   plant::RobotKinematics kin;
   TrajectoryRow row;
   scenario::RunSignals signals;
-  scenario::RunSummarizer summarizer(spec.options.rules);
+  scenario::RunSummarizer summarizer(spec.options.rules, scenario::OutcomeModel::of(s.plant, s.control.grasp));
   plant::PlantState state;  // the plant at t_n
   const auto read_plant = [&](const master::Sample& sample) {
     for (int i = 0; i < plant::kPlantDof; ++i) {
@@ -131,13 +134,11 @@ scenario::RunSummary FmuEngine::run(const RunSpec& spec, RunObserver* observer) 
     signals.outcome.time = t;
     signals.outcome.in_contact = {unit(contact1) != 0.0, unit(contact2) != 0.0};
     signals.outcome.base_distance = unit(base_distance);
-    signals.outcome.base_position = state.q.segment<2>(ix::base_x);
-    signals.outcome.target_position = state.q.segment<2>(ix::target_x);
-    for (int k = 0; k < plant::kArms; ++k) signals.outcome.elbow_angle[k] = state.q[ix::arm(k) + 1];
+    scenario::fill_plant_signals(state, signals);
     signals.normal_force = {unit(force1), unit(force2)};
     signals.impacts = {static_cast<int>(unit(impacts1)), static_cast<int>(unit(impacts2))};
-    signals.target_spin = state.qdot[ix::target_theta];
-    signals.base_spin = state.qdot[ix::base_theta];
+    signals.outcome.tracking_arm = static_cast<int>(unit(tracking_arm)) - 1;  // 0 none, 1, 2 -> -1, 0, 1
+    signals.outcome.confluence_point = {unit(confluence_x), unit(confluence_y)};
     if (observer != nullptr) {
       model.evaluate(state.robot_q(), state.robot_qdot(), kin);
       row.time = t;

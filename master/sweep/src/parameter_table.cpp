@@ -233,6 +233,25 @@ void add_control_rows(Rows& rows) {
             [](auto& s) -> auto& { return s.scenario.control.manipulability_threshold; });
 }
 
+// The capture (docs/MODEL.md §5.4): the controller's grasp, which the outcome rules share.
+void add_capture_rows(Rows& rows) {
+  rows.system("controller.capture.rule", "", ValueKind::integer,
+              "1: a held grasp (both contacts held, the target at rest on the robot); 0: both hands touch in one step",
+              [](const S& s) { return static_cast<double>(s.scenario.control.grasp.rule); },
+              [](S& s, double v) {
+                if (v != 0.0 && v != 1.0) throw FieldError("controller.capture.rule", "0 or 1", v);
+                s.scenario.control.grasp.rule = static_cast<controller::CaptureRule>(static_cast<int>(v));
+              });
+  rows.real("controller.capture.hold_time", "s", "both contacts held at least this long (longer than one impact)",
+            [](auto& s) -> auto& { return s.scenario.control.grasp.hold_time; });
+  rows.real("controller.capture.squeeze_speed", "m/s", "both hands touching: each closes in on the target at this speed",
+            [](auto& s) -> auto& { return s.scenario.control.grasp.squeeze_speed; });
+  rows.real("controller.capture.max_relative_speed", "m/s", "held: target velocity relative to the base below this",
+            [](auto& s) -> auto& { return s.scenario.control.grasp.max_relative_speed; });
+  rows.real("controller.capture.max_relative_spin", "rad/s", "held: target spin relative to the base below this",
+            [](auto& s) -> auto& { return s.scenario.control.grasp.max_relative_spin; });
+}
+
 // Contact (Sec. 3).
 void add_contact_rows(Rows& rows) {
   rows.real("contact.contact.stiffness", "N/m", "k_p (Eq. 3)", [](auto& s) -> auto& { return s.scenario.contact.stiffness; });
@@ -289,6 +308,7 @@ void add_aliases(Rows& rows) {
 std::vector<Parameter> capture_parameters() {
   Rows rows;
   add_control_rows(rows);
+  add_capture_rows(rows);
   add_contact_rows(rows);
   add_robot_rows(rows);
   add_initial_rows(rows);

@@ -18,7 +18,7 @@ std::string sweep_header(std::span<const Parameter* const> parameters) {
     header += p->name;
   }
   header +=
-      ",outcome,reason,capture_time,decided_time,end_time,impacts1,impacts2,final_target_omega,"
+      ",outcome,reason_kind,arm,reason,capture_time,decided_time,end_time,impacts1,impacts2,final_target_omega,"
       "final_base_omega,max_normal_force,status,error,wall_time";
   return header;
 }
@@ -37,6 +37,8 @@ std::string format_row(const RunRecord& r) {
     const scenario::RunSummary& s = *r.summary;
     const bool captured = s.verdict.outcome == scenario::Outcome::capture;
     field(scenario::to_string(s.verdict.outcome));
+    field(scenario::to_string(s.verdict.reason_kind));
+    field(std::to_string(s.verdict.arm));
     field(text::csv_quoted(s.verdict.reason));
     field(captured ? text::number(s.verdict.time) : std::string());
     field(text::number(s.verdict.time));
@@ -50,6 +52,8 @@ std::string format_row(const RunRecord& r) {
     field("\"\"");
   } else {
     field("");                    // outcome
+    field("");                    // reason_kind
+    field("");                    // arm
     field("\"\"");                // reason
     for (int i = 0; i < 8; ++i) field("");  // capture_time .. max_normal_force
     field("failed");

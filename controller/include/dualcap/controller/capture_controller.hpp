@@ -5,6 +5,7 @@
 #include <array>
 
 #include "dualcap/controller/capture_sequence.hpp"
+#include "dualcap/controller/grasp.hpp"
 #include "dualcap/controller/path_tracking.hpp"
 #include "dualcap/plant/robot_model.hpp"
 
@@ -12,6 +13,7 @@ namespace dualcap::controller {
 
 struct ControllerParameters {
   PathTrackingParameters tracking;
+  GraspParameters grasp;  // when both hands touch, and when that is a capture (docs/MODEL.md §5.4)
   double approach_speed = 0.25;     // V_h, m/s (Table 2: hand 1 at +V_h x, hand 2 at -V_h x)
   // N m s/rad: tau = gain * (phidot_d - phidot). Stable at a 1 ms step for every pose and free
   // of overshoot near the working pose; design and measurements in capture_controller.cpp.
@@ -28,6 +30,7 @@ struct ControllerParameters {
 };
 
 struct ControllerInputs {
+  double time = 0.0;  // s, of the communication point (the grasp's hold time)
   plant::RobotVector q = plant::RobotVector::Zero();
   plant::RobotVector qdot = plant::RobotVector::Zero();
   BodyState2 target;
@@ -44,6 +47,7 @@ struct ControllerOutputs {
   // of the full J* that the base coupling creates while both blocks are regular.
   std::array<double, 2> effective_manipulability{0.0, 0.0};
   Vec2 confluence_point = Vec2::Zero();            // Q of the tracking arm (zero otherwise)
+  RelativeMotion relative;                         // the target on the base (grasp confirmation)
   SequenceState sequence;
 };
 

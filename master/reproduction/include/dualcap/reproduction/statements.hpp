@@ -21,6 +21,8 @@ struct Tally {
   int first_contact_captures = 0;  // captured with one impact per hand: at the first (bilateral) contact
   int escapes_by_end_time = 0;     // escapes because nothing was decided by the end time
   int escapes_out_of_reach = 0;    // escapes because the target left the arms' reach
+  int escapes_singular = 0;        // escapes because an arm became singular
+  int escapes_cannot_reach = 0;    // escapes because the tracking arm could not reach its point
   [[nodiscard]] int runs() const { return capture + base_collision + escape + failed; }
   [[nodiscard]] int count(scenario::Outcome outcome) const;
 };

@@ -19,7 +19,9 @@ struct RunResult {
   double approach_speed = 0.0;      // V_h, m/s
   bool failed = false;              // the run did not finish (outcome undecided)
   scenario::Outcome outcome = scenario::Outcome::undecided;
-  std::string reason;
+  scenario::Reason reason_kind = scenario::Reason::none;
+  int arm = 0;         // the arm the reason names (1, 2), else 0
+  std::string reason;  // for people only: no code reads it
   double decided_time = 0.0;  // s
   std::array<int, 2> impacts{0, 0};
   double final_target_spin = 0.0;  // rad/s

@@ -7,6 +7,7 @@
 #include <string>
 #include <string_view>
 
+#include "dualcap/plant/state.hpp"
 #include "dualcap/scenario/outcome.hpp"
 
 namespace dualcap::scenario {
@@ -18,6 +19,10 @@ struct RunSignals {
   double target_spin = 0.0;                      // rad/s
   double base_spin = 0.0;                        // rad/s
 };
+
+// The plant's part of the signals (base, target, elbows, spins), filled the same way by every
+// engine from the plant state at the communication point.
+void fill_plant_signals(const plant::PlantState& state, RunSignals& signals);
 
 struct RunSummary {
   OutcomeVerdict verdict;
@@ -32,7 +37,7 @@ struct RunSummary {
 
 class RunSummarizer {
  public:
-  explicit RunSummarizer(const OutcomeRules& rules) : monitor_(rules) {}
+  RunSummarizer(const OutcomeRules& rules, const OutcomeModel& model) : monitor_(rules, model) {}
   // Returns true once the outcome is decided.
   bool update(const RunSignals& s);
   // Closes the run at its last point (undecided -> escape by time-out) and returns the summary.
