@@ -1,5 +1,6 @@
 # The master (issue 4): a real FMI 2.0 co-simulation importer and the CLI `dualcap`.
 #   fmi/        archive unpacking, private temporary directory, dlopen, fmi2 calls (Instance)
+#   io/         result files written atomically, paths removed at signal time
 #   model/      modelDescription.xml -> typed model
 #   input/      --set start values, --input tables
 #   observer/   observers: CSV writer, in-memory recorder
@@ -19,6 +20,8 @@ add_library(dualcap_master STATIC
   fmi/resource_uri.cpp
   fmi/shared_library.cpp
   fmi/temp_dir.cpp
+  io/signal_cleanup.cpp
+  io/atomic_file.cpp
   model/model_description.cpp
   model/parse_model_description.cpp
   model/value_text.cpp

@@ -54,6 +54,7 @@ dualcap_add_test(master_tests
     support/zip_builder.cpp
     support/run_process.cpp
     test_archive.cpp
+    test_atomic_file.cpp
     test_cli.cpp
     test_communication_grid.cpp
     test_csv_writer.cpp

@@ -1,5 +1,5 @@
 // The private temporary directory: mode 0700, removed by RAII, on exceptions, and on SIGINT /
-// SIGTERM (in a forked child that dies by the signal, as a Ctrl-C'd dualcap would).
+// SIGTERM / SIGHUP / SIGPIPE (in a forked child that dies by the signal, as a Ctrl-C'd dualcap would).
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/stat.h>
@@ -88,6 +88,9 @@ void expect_removed_on(int signal_number) {
 
 TEST(TempDir, IsRemovedOnSigterm) { expect_removed_on(SIGTERM); }
 TEST(TempDir, IsRemovedOnSigint) { expect_removed_on(SIGINT); }
+// Issue 15: a closed terminal (SIGHUP) and a closed reader (SIGPIPE) clean up as well.
+TEST(TempDir, IsRemovedOnSighup) { expect_removed_on(SIGHUP); }
+TEST(TempDir, IsRemovedOnSigpipe) { expect_removed_on(SIGPIPE); }
 
 TEST(TempDir, ManyAtOnceAreAllRemovedOnASignal) {
   ScratchDir parent("tempdir-signal");
