@@ -30,6 +30,7 @@ add_library(dualcap_master STATIC
   observer/csv_writer.cpp
   observer/recorder.cpp
   algorithm/communication_grid.cpp
+  algorithm/step_checks.cpp
   algorithm/run.cpp
   simulation/single_fmu.cpp
   ssp/xml_reader.cpp

@@ -4,6 +4,7 @@
 
 #include "dualcap/master/algorithm/communication_grid.hpp"
 #include "dualcap/master/algorithm/simulation.hpp"
+#include "dualcap/master/algorithm/step_checks.hpp"
 #include "dualcap/master/model/value_text.hpp"
 
 namespace dualcap::master {
@@ -11,15 +12,21 @@ namespace {
 
 std::int64_t steps_per_output(const RunSettings& settings) {
   if (!settings.output_interval) return 1;
-  const double interval = *settings.output_interval;
-  const double ratio = interval / settings.step;
-  const double nearest = std::round(ratio);
-  if (!std::isfinite(interval) || interval <= 0.0 || nearest < 1.0 ||
-      std::abs(ratio - nearest) > CommunicationGrid::kGridTolerance) {
-    throw std::invalid_argument("output interval must be a positive integer multiple of the communication step " +
-                                model::to_text(settings.step) + " (got " + model::to_text(interval) + ")");
+  check_output_interval(*settings.output_interval, settings.step, "output interval");
+  return static_cast<std::int64_t>(std::round(*settings.output_interval / settings.step));
+}
+
+// A row with inf or NaN is garbage, and so is every row after it: the run ends at the first
+// one, naming the variable and the time; the rows before it are kept (on_end with Failed).
+void require_finite(const Sample& sample, double time) {
+  for (std::size_t c = 0; c < sample.channels.size(); ++c) {
+    if (sample.channels[c].is_string()) continue;
+    const double value = sample.number(c);
+    if (std::isfinite(value)) continue;
+    throw std::runtime_error(model::in_quotes(sample.channels[c].name) + " is " + model::to_text(value) + " at t = " +
+                             model::to_text(time) + ": the run is stopped there (the rows before it are kept); " +
+                             "check the parameters and start values for values out of their physical range");
   }
-  return static_cast<std::int64_t>(nearest);
 }
 
 void notify_end(std::span<Observer* const> observers, double time) noexcept {
@@ -47,6 +54,7 @@ RunSummary run(Simulation& simulation, const RunSettings& settings, std::span<Ob
   try {
     auto record = [&](double time) {
       const Sample sample = simulation.sample();
+      require_finite(sample, time);
       for (auto* observer : observers) observer->on_step(time, sample);
       last_output = time;
       ++summary.output_points;

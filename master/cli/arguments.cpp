@@ -34,6 +34,9 @@ std::optional<double> Arguments::number(std::string_view flag) const {
   const auto text = value(flag);
   if (!text) return std::nullopt;
   const auto parsed = master::model::parse_real(*text);
+  if (const auto range = master::model::real_range_problem(*text)) {
+    throw UsageError(std::string(flag) + ": \"" + *text + "\" " + *range);
+  }
   if (!parsed || !std::isfinite(*parsed)) {
     throw UsageError(std::string(flag) + ": \"" + *text + "\" is not a finite number");
   }

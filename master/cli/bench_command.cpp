@@ -10,11 +10,13 @@
 #include <filesystem>
 #include <functional>
 #include <optional>
+#include <set>
 #include <string>
 #include <system_error>
 #include <vector>
 
 #include "arguments.hpp"
+#include "spec_step_checks.hpp"
 #include "dualcap/master/algorithm/simulation.hpp"
 #include "dualcap/master/ssp/system_package.hpp"
 #include "dualcap/master/system/system.hpp"
@@ -31,6 +33,7 @@ constexpr std::array kFlags{
     Flag{"--step", "H", Arity::One, "communication step of (a) and (b) in s (default 0.001)"},
     Flag{"--system", "FILE", Arity::One,
          "capture system for (a), .ssd or .ssp (default: capture/SystemStructure.ssd beside dualcap)"},
+    kForceFlag,
     Flag{"--skip-fmu", "", Arity::Switch, "leave out path (a)"},
 };
 
@@ -115,6 +118,9 @@ int bench_main(std::span<const std::string_view> words) {
   if (repeat < 1) throw UsageError("--repeat takes a whole number >= 1");
   if (!(sim_time > 0)) throw UsageError("--sim-time takes a time > 0");
   if (!(step > 0) || step > sim_time) throw UsageError("--step takes a time > 0 and <= --sim-time");
+  std::set<std::string> warnings;
+  check_step(step, sim_time, args.has("--force"), warnings, {"--step", "--sim-time"});
+  print_warnings("bench", warnings);
 
   const scenario::PaperCase c = *scenario::paper_case(3);
   direct::Scenario base = direct::Scenario::paper(c.tracking_angle_deg, c.speed_ratio, c.approach_speed);

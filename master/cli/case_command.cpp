@@ -1,12 +1,17 @@
 // dualcap case 1|2|3: one of the paper's cases (Sec. 6.1), with --set changes, written as
 // trajectory.csv, summary.json and case.json, and drawn (snapshots, angular velocities, GIF).
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
+#include <set>
+#include <stdexcept>
 #include <string>
 #include <utility>
 
 #include "arguments.hpp"
 #include "run_engine_flags.hpp"
+#include "spec_step_checks.hpp"
 #include "dualcap/sweep/case_run.hpp"
 #include "dualcap/sweep/figures.hpp"
 #include "dualcap/sweep/parameter_table.hpp"
@@ -20,8 +25,9 @@ constexpr std::array kFlags{
     Flag{"--run-on", "", Arity::Switch, "keep simulating to end_time once the outcome is decided (for the figures)"},
     kEngineFlag,
     kSystemFlag,
-    Flag{"--output-interval", "H", Arity::One, "time between trajectory rows in s (default 0.005; 0: every communication point)"},
+    Flag{"--output-interval", "H", Arity::One, "time between trajectory rows in s, a multiple of the step (default 0.005; 0: every communication point)"},
     Flag{"--no-figures", "", Arity::Switch, "write the CSV and JSON only"},
+    kForceFlag,
     kListParametersFlag,
 };
 
@@ -51,17 +57,35 @@ int case_main(std::span<const std::string_view> words) {
   settings.paper = *paper;
   settings.spec = sweep::RunSpec::paper_case(*paper);
   const auto sets = args.values("--set");
+  refuse_out_of_range_sets(sets);
   settings.assignments.assign(sets.begin(), sets.end());
-  sweep::apply(settings.spec, sweep::parse_assignments(sets));
+  const auto assignments = sweep::parse_assignments(sets);
+  sweep::apply(settings.spec, assignments);
+  validate_naming_sets(sweep::RunSpec::paper_case(*paper), assignments, settings.spec);
   settings.spec.options.stop_when_decided = !args.has("--run-on");
   EngineChoice engine = engine_choice(args);
   settings.engine = std::move(engine.factory);
   settings.engine_name = engine.name;
   settings.out_dir = args.value("--out").value_or("case" + number);
+  std::set<std::string> warnings;
+  check_step(settings.spec, args.has("--force"), warnings);
+  const double step = settings.spec.scenario.communication_step;
   if (const auto h = args.number("--output-interval")) {
     if (*h < 0) throw UsageError("--output-interval must be >= 0");
     settings.output_interval = *h;
+  } else if (step > 0.0) {
+    // The default interval rounded to the step's multiples (at least one step).
+    settings.output_interval = std::max(1.0, std::round(settings.output_interval / step)) * step;
   }
+  // simulate's rule: rows at whole multiples of the step (else they alternate, e.g. 2 ms / 1 ms).
+  if (settings.output_interval > 0.0) {
+    try {
+      master::check_output_interval(settings.output_interval, step);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(e.what());
+    }
+  }
+  print_warnings("case", warnings);
 
   const sweep::CaseReport report = sweep::run_case(settings);
   const auto& v = report.summary.verdict;

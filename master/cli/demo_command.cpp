@@ -2,9 +2,11 @@
 // directly, no FMI), each printed as its outcome beside what the paper reports.
 #include <array>
 #include <cstdio>
+#include <set>
 #include <string>
 
 #include "arguments.hpp"
+#include "spec_step_checks.hpp"
 #include "dualcap/scenario/direct_run.hpp"
 #include "dualcap/scenario/paper_cases.hpp"
 
@@ -16,6 +18,7 @@ constexpr std::array kFlags{
     Flag{"--end", "T", Arity::One, "end time in s (default 30)"},
     Flag{"--step", "H", Arity::One, "communication step in s (default 0.001)"},
     Flag{"--run-on", "", Arity::Switch, "keep simulating to the end time after the outcome is decided"},
+    kForceFlag,
 };
 
 constexpr CommandSyntax kSyntax{
@@ -40,6 +43,11 @@ int demo_main(std::span<const std::string_view> words) {
     only = static_cast<int>(*n);
     if (only != *n || !scenario::paper_case(only)) throw UsageError("--case takes 1, 2 or 3");
   }
+
+  std::set<std::string> warnings;
+  check_step(args.number("--step").value_or(direct::Scenario{}.communication_step), options.rules.end_time, args.has("--force"),
+             warnings, {"--step", "--end"});
+  print_warnings("demo", warnings);
 
   std::printf("%-5s %-22s %-15s %-9s %-8s %-9s %-9s  %s\n", "case", "theta_h K_h V_h", "outcome",
               "time [s]", "impacts", "w_t [r/s]", "w_b [r/s]", "paper");

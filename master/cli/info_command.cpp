@@ -9,6 +9,8 @@
 #include "arguments.hpp"
 #include "dualcap/master/fmi/fmu.hpp"
 #include "dualcap/master/model/value_text.hpp"
+#include "dualcap/master/ssp/system_package.hpp"
+#include "dualcap/master/system/system.hpp"
 
 namespace dualcap::cli {
 namespace {
@@ -20,9 +22,11 @@ constexpr std::array kFlags{
 };
 
 constexpr CommandSyntax kSyntax{
-    "info", "FILE.fmu", 1, 1,
+    "info", "FILE.fmu|FILE.ssd|FILE.ssp", 1, 1,
     "Loads an FMI 2.0 co-simulation FMU (unpacking it, checking modelDescription.xml and the\n"
-    "linux64 binary) and lists its variables, capabilities, default experiment and model structure.",
+    "linux64 binary) and lists its variables, capabilities, default experiment and model structure.\n"
+    "For a system (SSP): its components, connections, stepping order and the inputs no connection\n"
+    "drives.",
     kFlags};
 
 std::string yes_no(bool value) { return value ? "true" : "false"; }
@@ -67,6 +71,38 @@ void print_structure(const model::ModelDescription& md, const char* title, const
   print_table(rows);
 }
 
+bool is_system_file(const std::string& file) {
+  return file.ends_with(".ssd") || file.ends_with(".ssp");
+}
+
+// A system: what it is made of and what it leaves undriven.
+int system_info(const std::string& file, LoadOptions options) {
+  const auto package = ssp::SystemPackage::open(file, options.limits, options.temp_parent);
+  // The undriven inputs are listed below, not warned about.
+  options.logger = Logger(LogLevel::Error);
+  const System system = System::load(package.structure(), options);
+  std::printf("file          %s\n", file.c_str());
+  std::printf("system        %s\n", system.name().c_str());
+  std::printf("\ncomponents (%zu):\n", system.components().size());
+  std::vector<std::vector<std::string>> rows{{"name", "model", "FMU"}};
+  for (const auto& c : system.components()) rows.push_back({c.name, c.model().model_name, c.fmu->file().string()});
+  print_table(rows);
+  std::printf("\nconnections: %zu\n", system.couplings().size());
+  std::string order;
+  for (const std::size_t c : system.order().gauss_seidel) order += (order.empty() ? "" : ", ") + system.components()[c].name;
+  std::printf("stepping order (gauss-seidel): %s\n", order.c_str());
+  const auto undriven = system.undriven_inputs();
+  std::printf("\nundriven inputs (%zu)%s\n", undriven.size(),
+              undriven.empty() ? ": none, every component input has a connection" : ", keeping their start value:");
+  rows = {};
+  for (const Port& port : undriven) {
+    const auto& v = system.components()[port.component].model().variables[port.index];
+    rows.push_back({system.name_of(port), "start", v.start ? model::to_text(*v.start) : "-", v.unit.empty() ? "-" : v.unit});
+  }
+  if (!rows.empty()) print_table(rows);
+  return 0;
+}
+
 }  // namespace
 
 int info_main(std::span<const std::string_view> words) {
@@ -81,6 +117,7 @@ int info_main(std::span<const std::string_view> words) {
     if (!parsed) throw UsageError("--log-level: \"" + *level + "\" is not error, warning, info or debug");
     options.logger = Logger(*parsed);
   }
+  if (is_system_file(args.operands().front())) return system_info(args.operands().front(), std::move(options));
   const auto fmu = Fmu::load(args.operands().front(), std::move(options));
   const auto& md = fmu->model();
   const auto& cs = fmu->co_simulation();

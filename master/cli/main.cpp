@@ -1,10 +1,12 @@
 // dualcap: the master's command line. Finds the subcommand in the table and turns every error
 // into one message on stderr: exit 2 for usage errors and bad values, 1 for failed runs.
+#include <cerrno>
 #include <cstdio>
 #include <exception>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <system_error>
 #include <vector>
 
 #include "arguments.hpp"
@@ -48,7 +50,13 @@ int main(int argc, char** argv) {
   for (const auto& command : dualcap::cli::subcommands()) {
     if (command.name != words.front()) continue;
     try {
-      return command.run(std::span(words).subspan(1));
+      const int status = command.run(std::span(words).subspan(1));
+      // A closed or full standard output (SIGPIPE ignored, EPIPE/ENOSPC) is a failure, not a
+      // silently short result.
+      if (std::fflush(stdout) != 0 || std::ferror(stdout) != 0) {
+        throw std::runtime_error("cannot write standard output: " + std::generic_category().message(errno));
+      }
+      return status;
     } catch (const dualcap::cli::UsageError& e) {
       print_error(command.name, e.what());
       std::fprintf(stderr, "run 'dualcap %.*s --help' for usage\n", static_cast<int>(command.name.size()),

@@ -49,7 +49,8 @@ int merge_main(std::span<const std::string_view> words) {
   for (const std::string& note : report.notes) std::printf("  note: %s\n", note.c_str());
   std::fflush(stdout);
   if (args.has("--no-figures")) return 0;
-  const std::filesystem::path dir = out.parent_path().empty() ? "." : out.parent_path();
+  // Beside OUT, wherever the command runs.
+  const std::filesystem::path dir = std::filesystem::absolute(out).parent_path();
   const std::array<std::string, 3> figure_args{out.string(), "--out", dir.string()};
   const auto figures = sweep::run_figure_script("outcome_maps.py", figure_args);
   if (!figures.made()) std::fprintf(stderr, "dualcap merge: %s\n", figures.message.c_str());

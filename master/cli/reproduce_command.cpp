@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
-#include <fstream>
+#include <set>
 #include <memory>
 #include <string>
 #include <utility>
@@ -14,7 +14,9 @@
 
 #include "arguments.hpp"
 #include "run_engine_flags.hpp"
+#include "spec_step_checks.hpp"
 #include "sweep_design_flags.hpp"
+#include "dualcap/master/io/atomic_file.hpp"
 #include "dualcap/reproduction/report.hpp"
 #include "dualcap/sweep/case_run.hpp"
 #include "dualcap/sweep/figures.hpp"
@@ -126,6 +128,32 @@ double run_variant(const Plan& plan, const reproduction::Variant& variant) {
   return r.wall_seconds;
 }
 
+// REPRODUCTION.md counts outcomes per theta_h, K_h and V_h: a grid without one of them would run
+// every sweep and only then fail, so it is refused before the first run.
+void require_outcome_axes(const sweep::Design& grid, const std::string& source) {
+  static constexpr std::array<std::pair<const char*, const char*>, 3> kAxes{
+      {{"control.tracking_angle", "theta_h"}, {"control.speed_ratio", "K_h"}, {"control.approach_speed", "V_h"}}};
+  for (const auto& [name, symbol] : kAxes) {
+    bool found = false;
+    for (const sweep::Parameter* p : grid.parameters()) found = found || p->name == name;
+    if (!found) {
+      throw UsageError("--grid " + source + ": REPRODUCTION.md compares the outcomes over theta_h x K_h x V_h, and the grid " +
+                       "does not vary " + name + " (" + symbol + ")");
+    }
+  }
+}
+
+// The steps of every variant's runs, before the first sweep starts.
+void check_variant_steps(const std::vector<reproduction::Variant>& variants, const sweep::Design& design) {
+  std::set<std::string> warnings;
+  for (const reproduction::Variant& v : variants) {
+    sweep::RunSpec base;
+    sweep::apply(base, sweep::parse_assignments(v.assignments));
+    check_steps(base, design, false, warnings);
+  }
+  print_warnings("reproduce", warnings);
+}
+
 }  // namespace
 
 int reproduce_main(std::span<const std::string_view> words) {
@@ -144,10 +172,12 @@ int reproduce_main(std::span<const std::string_view> words) {
   const auto grid_file = args.value("--grid");
   const auto grid = std::make_shared<sweep::GridDesign>(grid_file ? sweep::read_grid_file(*grid_file) : sweep::paper_grid());
   plan.design = grid;
-  if (const auto jobs = whole_number(args, "--jobs")) {
-    if (*jobs == 0 || *jobs > 1024) throw UsageError("--jobs must be 1 .. 1024");
+  require_outcome_axes(*grid, grid_file.value_or("the paper's grid"));
+  if (const auto jobs = whole_number(args, "--jobs", 1)) {
+    if (*jobs > 1024) throw UsageError("--jobs must be 1 .. 1024");
     plan.jobs = static_cast<unsigned>(*jobs);
   }
+  if (!args.has("--report-only")) check_variant_steps(variants, *grid);
   plan.resume = args.has("--resume");
   plan.cases = !args.has("--no-cases");
   plan.figures = !args.has("--no-figures");
@@ -163,10 +193,8 @@ int reproduce_main(std::span<const std::string_view> words) {
                                                 : "the paper's grid (" + std::to_string(grid->size()) + " runs per sweep)",
                                       plan.jobs};
   const fs::path report = plan.out / "REPRODUCTION.md";
-  std::ofstream file(report, std::ios::binary | std::ios::trunc);
-  file << reproduction::reproduction_report(context, results);
-  file.close();
-  if (!file) throw std::runtime_error("cannot write " + report.string());
+  fs::create_directories(plan.out);
+  master::write_file_atomically(report, reproduction::reproduction_report(context, results));
   std::printf("reproduce: wrote %s\n", report.c_str());
   return 0;
 }

@@ -3,9 +3,11 @@
 #pragma once
 
 #include <cstdio>
+#include <span>
 #include <string>
 
 #include "arguments.hpp"
+#include "dualcap/master/model/value_text.hpp"
 #include "dualcap/sweep/parameter_table.hpp"
 #include "dualcap/sweep/run_engine.hpp"
 
@@ -36,6 +38,45 @@ inline EngineChoice engine_choice(const Arguments& args) {
   }
   return {sweep::engine_factory(*kind, options), engine,
           options.system_file.empty() ? engine : engine + " " + options.system_file};
+}
+
+// The --set values that sweep::parse_assignments would call "not a number" although they are
+// numbers, only beyond a double's range: refused here with what is wrong with them.
+inline void refuse_out_of_range_sets(std::span<const std::string> sets) {
+  for (const std::string& set : sets) {
+    const auto equals = set.find('=');
+    if (equals == std::string::npos) continue;
+    const std::string value = set.substr(equals + 1);
+    if (const auto range = master::model::real_range_problem(value)) {
+      throw UsageError("--set " + std::string(master::model::trim(std::string_view(set).substr(0, equals))) + ": \"" +
+                       std::string(master::model::trim(value)) + "\" " + *range);
+    }
+  }
+}
+
+// `spec` (= `base` with `assignments` applied) checked by the model; a refusal is put on the
+// --set that caused it, in the table's name and unit: the model's own check names its internal
+// field in SI units (tracking.tracking_angle in rad for control.tracking_angle in deg).
+inline void validate_naming_sets(const sweep::RunSpec& base, std::span<const sweep::Assignment> assignments,
+                                 const sweep::RunSpec& spec) {
+  try {
+    spec.validate();
+    return;
+  } catch (const std::invalid_argument& e) {
+    sweep::RunSpec partial = base;
+    for (const sweep::Assignment& a : assignments) {
+      a.parameter->set(partial, a.value);
+      try {
+        partial.validate();
+      } catch (const std::invalid_argument&) {
+        throw UsageError("--set " + a.parameter->name + "=" + master::model::to_text(a.value) +
+                         (a.parameter->unit.empty() ? "" : " " + a.parameter->unit) +
+                         " is out of the range the model accepts (its check, in the model's own name and SI units: " +
+                         e.what() + ")");
+      }
+    }
+    throw;  // not caused by one --set alone
+  }
 }
 
 // --list-parameters: prints the parameter table and returns true (the command then exits 0).

@@ -31,11 +31,13 @@ constexpr std::array kFlags{
     Flag{"--input", "FILE.csv", Arity::One, "input table: first column time, one column per input (Reals linear, others held)"},
     Flag{"--output", "FILE.csv", Arity::One, "results file (default: standard output)"},
     Flag{"--variables", "NAME", Arity::List, "variables to record (default: all outputs; a system's: its output connectors, else every component output)"},
+    Flag{"--force", "", Arity::Switch, "run even when the step gives more than 1e7 communication steps"},
     Flag{"--log-level", "LEVEL", Arity::One, "error, warning (default), info or debug (debug also turns on the FMU's debug logging)"},
     Flag{"--algorithm", "NAME", Arity::One, "system: gauss-seidel (default, in dependency order) or jacobi"},
     Flag{"--refine-while", "SIGNAL", Arity::Repeated, "system: use --refine-step while this Boolean (component.variable) is true"},
     Flag{"--refine-step", "H", Arity::One, "system: the finer communication step used while a --refine-while signal is true"},
     Flag{"--parameters", "FILE.ssv", Arity::One, "system: a parameter set (names component.variable) over the .ssd's bindings"},
+    Flag{"--strict", "", Arity::Switch, "system: refuse a component input that no connection drives (default: a warning)"},
     Flag{"--error-tolerance", "TOL", Arity::One, "system: error-controlled step with rollback (not available in this version)"},
 };
 
@@ -66,6 +68,7 @@ int simulate_main(std::span<const std::string_view> words) {
     if (!parsed) throw UsageError("--log-level: \"" + *level + "\" is not error, warning, info or debug");
     options.logger = Logger(*parsed);
   }
+  options.strict = args.has("--strict");
   if (has_extension(file, ".ssd") || has_extension(file, ".ssp")) return simulate_system(args, file, std::move(options));
   for (const auto flag : kSystemOnlyFlags) {
     if (args.has(flag)) throw UsageError(std::string(flag) + " applies to systems (.ssd/.ssp), not to a single FMU");
@@ -75,6 +78,7 @@ int simulate_main(std::span<const std::string_view> words) {
   const auto stop = args.number("--stop");
   const auto step = args.number("--step");
   const auto output_interval = args.number("--output-interval");
+  refuse_output_over_inputs(args, file);
 
   const auto fmu = Fmu::load(file, std::move(options));
   const auto& model = fmu->model();
@@ -85,6 +89,8 @@ int simulate_main(std::span<const std::string_view> words) {
   const auto recorded = args.values("--variables");
   setup.recorded.assign(recorded.begin(), recorded.end());
   const RunSettings settings = default_run_settings(model, start, stop, step, output_interval);
+  check_run_times(args, settings,
+                  model.default_experiment.stop_time ? "the FMU's DefaultExperiment stopTime" : "start + 1, no stop time given");
 
   SingleFmuSimulation simulation(fmu, std::move(setup));
   std::unique_ptr<CsvWriter> writer;

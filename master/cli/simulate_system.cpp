@@ -5,6 +5,8 @@
 #include <memory>
 
 #include "dualcap/master/algorithm/simulation.hpp"
+#include "dualcap/master/algorithm/step_checks.hpp"
+#include "dualcap/master/io/atomic_file.hpp"
 #include "dualcap/master/model/value_text.hpp"
 #include "dualcap/master/observer/csv_writer.hpp"
 #include "dualcap/master/ssp/parse_system_structure.hpp"
@@ -54,6 +56,23 @@ void log_order(const System& system, const SystemSimulation& simulation, const L
 
 }  // namespace
 
+void check_run_times(const Arguments& args, const RunSettings& settings, std::string_view stop_source) {
+  if (args.has("--start") && !args.has("--stop") && settings.stop < settings.start) {
+    throw UsageError("--start " + model::to_text(settings.start) + " is after the stop time " + model::to_text(settings.stop) +
+                     " (" + std::string(stop_source) + "): give --stop too");
+  }
+  if (settings.stop < settings.start) return;  // the grid refuses it, naming both times
+  check_step_fits_run(settings.stop - settings.start, settings.step, args.has("--force"),
+                      {args.has("--step") ? "--step" : "the default step", "the run from start to stop", "--force"});
+}
+
+void refuse_output_over_inputs(const Arguments& args, const std::string& file) {
+  const auto output = args.value("--output");
+  if (!output) return;
+  refuse_output_naming_input(*output, {file, args.value("--input").value_or(""), args.value("--parameters").value_or("")},
+                             "--output");
+}
+
 int simulate_system(const Arguments& args, const std::string& file, LoadOptions options) {
   // Numbers are checked before anything is unpacked: a typo costs nothing.
   for (const auto* flag : {"--start", "--stop", "--step", "--output-interval", "--refine-step"}) (void)args.number(flag);
@@ -77,7 +96,7 @@ int simulate_system(const Arguments& args, const std::string& file, LoadOptions 
   if (refine_step.has_value() != !refine_signals.empty()) {
     throw UsageError("--refine-while SIGNAL and --refine-step H go together");
   }
-  if (refine_step) setup.refinement = StepRefinement{{refine_signals.begin(), refine_signals.end()}, *refine_step};
+  refuse_output_over_inputs(args, file);
 
   const auto package = ssp::SystemPackage::open(file, options.limits, options.temp_parent);
   ssp::SystemStructure structure = package.structure();
@@ -95,6 +114,15 @@ int simulate_system(const Arguments& args, const std::string& file, LoadOptions 
   const auto recorded = args.values("--variables");
   setup.recorded.assign(recorded.begin(), recorded.end());
   const RunSettings settings = system_run_settings(system, args);
+  check_run_times(args, settings, system.stop_time() ? "the system's DefaultExperiment stopTime" : "start + 1, no stop time given");
+  if (refine_step) {
+    // A refinement step coarser than the step it refines would silently do nothing.
+    if (!(*refine_step < settings.step)) {
+      throw UsageError("--refine-step " + model::to_text(*refine_step) + " is not finer than the communication step " +
+                       model::to_text(settings.step) + ": it must be smaller to refine anything");
+    }
+    setup.refinement = StepRefinement{{refine_signals.begin(), refine_signals.end()}, *refine_step};
+  }
 
   SystemSimulation simulation(system, std::move(setup));
   log_order(system, simulation, options.logger);

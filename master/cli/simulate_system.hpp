@@ -4,13 +4,22 @@
 #include <string>
 
 #include "arguments.hpp"
+#include "dualcap/master/algorithm/simulation.hpp"
 #include "dualcap/master/fmi/fmu.hpp"
 
 namespace dualcap::cli {
 
 // Flags that only make sense for a system; simulate refuses them for a single FMU.
 inline constexpr std::string_view kSystemOnlyFlags[] = {"--algorithm", "--refine-while", "--refine-step",
-                                                        "--parameters", "--error-tolerance"};
+                                                        "--parameters", "--error-tolerance", "--strict"};
+
+// The run's times against each other before anything runs (FMU and system alike): a --start
+// after the default stop time names where that stop time came from (`stop_source`), and the
+// step must fit the run (master::check_step_fits_run; --force lifts the step-count limit).
+void check_run_times(const Arguments& args, const master::RunSettings& settings, std::string_view stop_source);
+
+// --output must not name a file the run reads (the FMU or system, --input, --parameters).
+void refuse_output_over_inputs(const Arguments& args, const std::string& file);
 
 int simulate_system(const Arguments& args, const std::string& file, master::LoadOptions options);
 

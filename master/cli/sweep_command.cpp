@@ -5,11 +5,13 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <system_error>
 
 #include "arguments.hpp"
+#include "spec_step_checks.hpp"
 #include "sweep_design_flags.hpp"
 #include "dualcap/sweep/figures.hpp"
 #include "dualcap/sweep/interruption.hpp"
@@ -32,6 +34,7 @@ constexpr std::array kFlags{
     kSystemFlag,
     Flag{"--isolate", "", Arity::Switch, "each run in its own child process: a crashing FMU fails only its run (status failed, the signal as error)"},
     Flag{"--child-timeout", "S", Arity::One, "with --isolate: kill a run's child after S seconds and record the run as failed"},
+    kForceFlag,
     Flag{"--max-runs", "N", Arity::One, "stop after N runs (a time-limited job; --resume continues)"},
     kProgressFlag,
     Flag{"--no-figures", "", Arity::Switch, "do not draw the outcome maps"},
@@ -44,8 +47,9 @@ constexpr CommandSyntax kSyntax{
     "finishes, sorted by run id at the end), DIR/sweep.json (what was swept) and, for a sweep\n"
     "over theta_h x K_h x V_h, the outcome maps. Default: the paper's grid (Sec. 6.2), theta_h =\n"
     "90..45 deg step 5, K_h = 1..21 step 2, V_h = 0.05..0.30 m/s step 0.05: 660 runs.\n"
-    "Grid and distribution files: master/sweep/README.md. SIGINT/SIGTERM: no new run starts, the\n"
-    "finished runs stay in sweep.csv (--resume continues), exit status 130/143.",
+    "Grid and distribution files: master/sweep/README.md. SIGINT/SIGTERM/SIGHUP/SIGPIPE: no new\n"
+    "run starts, the finished runs stay in sweep.csv (--resume continues), exit status 128 + the\n"
+    "signal (130/143/129/141).",
     kFlags};
 
 // --isolate: the child runs this executable's `sweep-child` with the design's flags.
@@ -75,13 +79,16 @@ int sweep_main(std::span<const std::string_view> words) {
   sweep::SweepSettings settings;
   settings.out_dir = args.value("--out").value_or("sweep");
   read_sweep_design(args, settings);
-  if (const auto jobs = whole_number(args, "--jobs")) {
-    if (*jobs == 0 || *jobs > 1024) throw UsageError("--jobs must be 1 .. 1024");
+  std::set<std::string> warnings;
+  check_steps(settings.base, *settings.design, args.has("--force"), warnings);
+  print_warnings("sweep", warnings);
+  if (const auto jobs = whole_number(args, "--jobs", 1)) {
+    if (*jobs > 1024) throw UsageError("--jobs must be 1 .. 1024");
     settings.jobs = static_cast<unsigned>(*jobs);
   }
   settings.resume = args.has("--resume");
   if (const auto shard = args.value("--shard")) settings.shard = sweep::parse_shard(*shard);
-  if (const auto max = whole_number(args, "--max-runs")) settings.max_runs = *max;
+  if (const auto max = whole_number(args, "--max-runs", 1)) settings.max_runs = *max;
   settings.progress = progress_mode(args);
   if (args.has("--isolate")) {
     settings.isolation = isolation_settings(args);
@@ -101,7 +108,11 @@ int sweep_main(std::span<const std::string_view> words) {
   }
   std::printf("sweep: %zu of %zu runs in this invocation (%zu failed), %zu already done; %.1f s with %u jobs\n", r.ran,
               r.shard_runs, r.failed, r.already_done, r.wall_seconds, r.jobs);
-  std::printf("  wrote %s%s\n", r.table.c_str(), r.complete ? "" : " (incomplete: --resume finishes it)");
+  if (std::filesystem::exists(r.table)) {
+    std::printf("  wrote %s%s\n", r.table.c_str(), r.complete ? "" : " (incomplete: --resume finishes it)");
+  } else {
+    std::printf("  wrote nothing: no run finished\n");
+  }
   std::fflush(stdout);
   if (r.interrupted) {
     std::fprintf(stderr, "dualcap sweep: interrupted by signal %d: %zu runs recorded in this invocation, --resume finishes the sweep\n",

@@ -39,20 +39,21 @@ inline sweep::ProgressMode progress_mode(const Arguments& args) {
   throw UsageError("--progress: \"" + mode + "\" is not auto, bar, lines or none");
 }
 
-inline std::optional<std::uint64_t> whole_number(const Arguments& args, std::string_view flag) {
+// The flag's value as a whole number >= `minimum`; the message states the bound that applies.
+inline std::optional<std::uint64_t> whole_number(const Arguments& args, std::string_view flag, std::uint64_t minimum = 0) {
   const auto text = args.value(flag);
   if (!text) return std::nullopt;
   std::uint64_t value = 0;
   const auto [ptr, error] = std::from_chars(text->data(), text->data() + text->size(), value);
-  if (text->empty() || error != std::errc() || ptr != text->data() + text->size()) {
-    throw UsageError(std::string(flag) + ": \"" + *text + "\" is not a whole number >= 0");
+  if (text->empty() || error != std::errc() || ptr != text->data() + text->size() || value < minimum) {
+    throw UsageError(std::string(flag) + ": \"" + *text + "\" is not a whole number >= " + std::to_string(minimum));
   }
   return value;
 }
 
 // Fills the design, the base spec, the --set texts and the engine of `settings`.
 inline void read_sweep_design(const Arguments& args, sweep::SweepSettings& settings) {
-  const auto runs = whole_number(args, "--monte-carlo");
+  const auto runs = whole_number(args, "--monte-carlo", 1);
   if (runs) {
     if (args.has("--grid")) throw UsageError("--grid and --monte-carlo exclude each other");
     const auto dist = args.value("--dist");
@@ -65,6 +66,7 @@ inline void read_sweep_design(const Arguments& args, sweep::SweepSettings& setti
     settings.design = std::make_shared<sweep::GridDesign>(grid_file ? sweep::read_grid_file(*grid_file) : sweep::paper_grid());
   }
   const auto sets = args.values("--set");
+  refuse_out_of_range_sets(sets);
   const auto assignments = sweep::parse_assignments(sets);
   for (const sweep::Assignment& a : assignments) {
     for (const sweep::Parameter* varied : settings.design->parameters()) {
@@ -73,6 +75,7 @@ inline void read_sweep_design(const Arguments& args, sweep::SweepSettings& setti
   }
   settings.assignments.assign(sets.begin(), sets.end());
   sweep::apply(settings.base, assignments);
+  validate_naming_sets(sweep::RunSpec{}, assignments, settings.base);
   EngineChoice engine = engine_choice(args);
   settings.engine = std::move(engine.factory);
   settings.engine_name = std::move(engine.name);

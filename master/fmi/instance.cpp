@@ -92,7 +92,8 @@ Instance::Instance(Instance&& other) noexcept
       f_(other.f_),
       log_(std::move(other.log_)),
       component_(std::exchange(other.component_, nullptr)),
-      phase_(other.phase_) {}
+      phase_(other.phase_),
+      stepped_(other.stepped_) {}
 
 Instance::~Instance() {
   if (component_ == nullptr) return;
@@ -111,6 +112,12 @@ std::string_view Instance::last_log_message() const noexcept {
 
 std::string Instance::describe_failure(fmi2::fmi2Status status, const std::string& call) const {
   const auto message = last_log_message();
+  // An FMU may check its parameters only when the master first reads a value (in or right after
+  // initialization): the failing fmi2Get* is then where the error surfaced, not what it is about.
+  if (!stepped_ && call.starts_with("fmi2Get") && !message.empty()) {
+    return "instance \"" + log_->name + "\" refused its parameters or start values: \"" + std::string(message) +
+           "\" (reported before the first step, when " + call + " returned " + to_string(status) + ")";
+  }
   return "instance \"" + log_->name + "\": " + call + " returned " + to_string(status) +
          (message.empty() ? std::string(" (the FMU logged no message)")
                           : ": \"" + std::string(message) + "\"");
@@ -141,7 +148,10 @@ void Instance::do_step(double current_communication_point, double step_size,
                        bool no_set_fmu_state_prior_to_current_point) {
   const auto status = f_->doStep(component_, current_communication_point, step_size,
                                  no_set_fmu_state_prior_to_current_point ? fmi2::fmi2True : fmi2::fmi2False);
-  if (status == fmi2::fmi2OK || status == fmi2::fmi2Warning) [[likely]] return;
+  if (status == fmi2::fmi2OK || status == fmi2::fmi2Warning) [[likely]] {
+    stepped_ = true;
+    return;
+  }
   const std::string call = "fmi2DoStep(t=" + model::to_text(current_communication_point) +
                            ", h=" + model::to_text(step_size) + ")";
   if (status != fmi2::fmi2Discard) {

@@ -57,6 +57,8 @@ InputTable InputTable::parse(std::string_view csv, const model::ModelDescription
   auto fail = [&](int line, const std::string& reason) {
     return std::invalid_argument(std::string(source) + ":" + std::to_string(line) + ": " + reason);
   };
+  // A UTF-8 byte-order mark (spreadsheets write one) is not part of the first column's name.
+  if (csv.starts_with("\xEF\xBB\xBF")) csv.remove_prefix(3);
   InputTable table;
   std::vector<VariableType> types;
   std::vector<std::string> cells;

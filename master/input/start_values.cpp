@@ -55,6 +55,9 @@ StartValue make_start_value(const model::ModelDescription& model, std::string_vi
   switch (v.type) {
     case VariableType::Real: {
       const auto value = model::parse_real(text);
+      if (const auto range = model::real_range_problem(text)) {
+        throw std::invalid_argument(field + ": " + model::in_quotes(text) + " " + *range);
+      }
       if (!value || std::isnan(*value)) throw bad("a number (Real)");
       start.value = *value;
       break;

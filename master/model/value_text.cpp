@@ -34,6 +34,18 @@ std::optional<double> parse_real(std::string_view text) noexcept {
   return value;
 }
 
+std::optional<std::string> real_range_problem(std::string_view text) {
+  text = without_plus(trim(text));
+  double value = 0.0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || error != std::errc::result_out_of_range || end != text.data() + text.size()) return std::nullopt;
+  // from_chars leaves `value` alone on a range error: tell overflow from underflow by the exponent.
+  const auto e = text.find_first_of("eE");
+  const bool tiny = e != std::string_view::npos && e + 1 < text.size() && text[e + 1] == '-';
+  return tiny ? std::string("is too close to zero for a double (smallest about 2.2e-308; write 0)")
+              : std::string("is beyond the range of a double (largest about 1.8e308)");
+}
+
 std::optional<std::int32_t> parse_integer(std::string_view text) noexcept {
   text = without_plus(trim(text));
   if (text.empty()) return std::nullopt;

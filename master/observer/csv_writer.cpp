@@ -20,13 +20,8 @@ std::string format_number(double value) {
   return std::string(buffer.data(), format_number(value, std::span<char, 32>(buffer)));
 }
 
-CsvWriter::CsvWriter(const std::filesystem::path& file) : label_(file.string()) {
-  owned_.reset(std::fopen(file.c_str(), "w"));
-  if (!owned_) {
-    throw std::runtime_error("cannot create " + label_ + ": " + std::generic_category().message(errno));
-  }
-  out_ = owned_.get();
-}
+CsvWriter::CsvWriter(const std::filesystem::path& file)
+    : owned_(std::make_unique<AtomicFile>(file)), out_(owned_->stream()), label_(file.string()) {}
 
 CsvWriter::CsvWriter(std::FILE* stream, std::string label) : out_(stream), label_(std::move(label)) {}
 
@@ -52,7 +47,14 @@ void CsvWriter::put_quoted(std::string_view text) {
   put("\"");
 }
 
+void CsvWriter::check_written() {
+  if (std::ferror(out_) != 0) {
+    throw std::runtime_error("cannot write " + label_ + ": " + std::generic_category().message(errno));
+  }
+}
+
 void CsvWriter::on_start(std::span<const Channel> channels) {
+  started_ = true;
   channel_count_ = channels.size();
   put_quoted("time");
   for (const auto& channel : channels) {
@@ -60,6 +62,7 @@ void CsvWriter::on_start(std::span<const Channel> channels) {
     put_quoted(channel.name);
   }
   put("\n");
+  check_written();
 }
 
 void CsvWriter::on_step(double time, const Sample& sample) {
@@ -73,9 +76,14 @@ void CsvWriter::on_step(double time, const Sample& sample) {
     }
   }
   put("\n");
+  check_written();  // e.g. EPIPE from a closed reader (SIGPIPE ignored): stop the run now
 }
 
 void CsvWriter::on_end(double, RunEnd) {
+  if (owned_) {
+    if (started_ && !owned_->committed()) owned_->commit();
+    return;
+  }
   if (std::fflush(out_) != 0 || std::ferror(out_) != 0) {
     throw std::runtime_error("cannot write " + label_ + ": " + std::generic_category().message(errno));
   }

@@ -73,6 +73,7 @@ class SystemLoader {
     }
     for (const auto& binding : s_.bindings) bind(binding, std::nullopt);  // the system's take precedence
     system_.order_ = derive_stepping_order(system_.components_, system_.couplings_, s_.source);
+    report_undriven_inputs();
     return std::move(system_);
   }
 
@@ -90,6 +91,7 @@ class SystemLoader {
   void couple(const ssp::Connection& connection);
   void bind(const ssp::ParameterBinding& binding, std::optional<std::size_t> component);
   void set_start(std::size_t c, StartValue value);
+  void report_undriven_inputs() const;
 
   const ssp::SystemStructure& s_;
   const LoadOptions& options_;
@@ -354,6 +356,19 @@ void SystemLoader::bind(const ssp::ParameterBinding& binding, std::optional<std:
   }
 }
 
+// A warning by default (a system may leave an input at its start value on purpose), a refusal
+// under LoadOptions::strict.
+void SystemLoader::report_undriven_inputs() const {
+  const auto undriven = system_.undriven_inputs();
+  if (undriven.empty()) return;
+  std::string names;
+  for (const Port& port : undriven) names += (names.empty() ? "" : ", ") + system_.name_of(port);
+  const std::string text = s_.source + ": " + std::to_string(undriven.size()) + " input" + (undriven.size() == 1 ? "" : "s") +
+                           " driven by no connection, keeping the start value for the whole run: " + names;
+  if (options_.strict) throw LoadError(text + " (refused under --strict)");
+  if (options_.logger.enabled(LogLevel::Warning)) options_.logger.log({LogLevel::Warning, {}, {}, text});
+}
+
 System System::load(const ssp::SystemStructure& structure, const LoadOptions& options) {
   return SystemLoader(structure, options).load();
 }
@@ -386,6 +401,18 @@ model::VariableType System::type_of(const Port& port) const {
 std::string System::unit_of(const Port& port) const {
   if (port.is_system()) return connectors_[port.index].unit;
   return components_[port.component].model().variables[port.index].unit;
+}
+
+std::vector<Port> System::undriven_inputs() const {
+  std::vector<Port> undriven;
+  for (std::size_t c = 0; c < components_.size(); ++c) {
+    const auto& variables = components_[c].model().variables;
+    for (std::size_t i = 0; i < variables.size(); ++i) {
+      if (variables[i].causality != model::Causality::Input) continue;
+      if (!driver_of(Port{c, i})) undriven.push_back(Port{c, i});
+    }
+  }
+  return undriven;
 }
 
 std::optional<std::size_t> System::driver_of(const Port& port) const {

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iterator>
 #include <map>
 #include <sstream>
@@ -237,7 +238,7 @@ TEST_F(Cli, BadArgumentsGiveOneClearMessageAndExit2) {
 TEST_F(Cli, CtrlCDuringARunRemovesTheTemporaryDirectory) {
   // 1e9 steps: far longer than the test waits.
   const int pid = testing::start_dualcap({"simulate", fmu("dahlquist.fmu"), "--stop", "1000", "--step", "1e-6",
-                                          "--output-interval", "1", "--output", work("long.csv").string()},
+                                          "--output-interval", "1", "--output", work("long.csv").string(), "--force"},
                                          temp_.path(), work_.path());
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
   while (temp_.empty() && std::chrono::steady_clock::now() < deadline) {
@@ -248,6 +249,11 @@ TEST_F(Cli, CtrlCDuringARunRemovesTheTemporaryDirectory) {
   kill(pid, SIGINT);
   const auto result = testing::finish_dualcap(pid, work_.path());
   EXPECT_EQ(result.exit_code, 128 + SIGINT) << result.err;  // ended by the re-raised signal
+  // Issue 15: the unfinished results file was a temporary, removed with the FMU.
+  EXPECT_FALSE(std::filesystem::exists(work("long.csv")));
+  for (const auto& entry : std::filesystem::directory_iterator(work_.path())) {
+    EXPECT_EQ(entry.path().filename().string().find(".long.csv.part"), std::string::npos) << entry.path();
+  }
   // TearDown checks that TMPDIR is empty.
 }
 

@@ -4,6 +4,8 @@
 #include <array>
 #include <clocale>
 #include <cstdio>
+#include <filesystem>
+#include <iterator>
 #include <string>
 
 #include "dualcap/master/observer/csv_writer.hpp"
@@ -68,6 +70,37 @@ TEST(CsvWriter, IgnoresTheLocale) {
 TEST(CsvWriter, ReportsAFileItCannotCreate) {
   testing::ScratchDir scratch("csv");
   EXPECT_THROW(CsvWriter(scratch.path() / "missing-dir" / "out.csv"), std::runtime_error);
+}
+
+// Issue 15: an existing results file is replaced only by a run that started; one refused before
+// on_start (bad settings, a bad start value) leaves it byte for byte, and a failed run keeps the
+// rows it wrote up to the failure.
+TEST(CsvWriter, ARunThatNeverStartedLeavesTheOldFile) {
+  testing::ScratchDir scratch("csv");
+  const auto file = scratch.path() / "keep.csv";
+  testing::write_text(file, "precious\n");
+  {
+    CsvWriter writer(file);
+    writer.on_end(0.0, RunEnd::Failed);  // what run() does not even do before on_start: harmless
+  }
+  EXPECT_EQ(testing::read_text(file), "precious\n");
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(scratch.path()), {}), 1) << scratch.listing();
+}
+
+TEST(CsvWriter, AFailedRunKeepsItsRowsSoFar) {
+  testing::ScratchDir scratch("csv");
+  const auto file = scratch.path() / "out.csv";
+  testing::write_text(file, "precious\n");
+  const std::vector<Channel> channels{{"x", VariableType::Real, "", 0}};
+  {
+    CsvWriter writer(file);
+    writer.on_start(channels);
+    const std::array<double, 1> value{1.5};
+    writer.on_step(0.0, Sample{channels, value, {}});
+    EXPECT_EQ(testing::read_text(file), "precious\n");  // not yet
+    writer.on_end(0.0, RunEnd::Failed);
+  }
+  EXPECT_EQ(testing::read_text(file), "\"time\",\"x\"\n0,1.5\n");
 }
 
 }  // namespace

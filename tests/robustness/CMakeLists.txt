@@ -69,3 +69,24 @@ target_compile_definitions(robustness_sweep_isolation PRIVATE
   TEST_FMU_DIR="${CMAKE_BINARY_DIR}/tests/master/fmus"
   TEST_FMU_SOURCE_DIR="${_master_tests}/test_fmus"
   TEST_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/scratch")
+
+# Issue 15, reliability at the edges of a run (edges/): a refused run of any command leaves the
+# files in its output paths byte for byte; SIGHUP, SIGPIPE and a closed reader leave no
+# temporary folder and no half row; steps that do not fit the run, undriven inputs, non-finite
+# results and the messages that misled.
+dualcap_add_test(robustness_edges
+  SOURCES ${_master_tests}/support/scratch_dir.cpp edges/edge_support.cpp edges/test_output_preservation.cpp
+          edges/test_signals.cpp edges/test_run_checks.cpp
+  LIBS dualcap::master)
+target_include_directories(robustness_edges PRIVATE ${_master_tests})
+add_dependencies(robustness_edges dualcap capture_ssp DualArmPlant_fmu test_fmu_dahlquist_package test_fmu_feedthrough_package)
+target_compile_definitions(robustness_edges PRIVATE
+  DUALCAP_EXE="$<TARGET_FILE:dualcap>"
+  DUALCAP_PLANT_FMU="${_plant_fmu}"
+  DUALCAP_CAPTURE_SSP="${CMAKE_BINARY_DIR}/capture.ssp"
+  DUALCAP_CAPTURE_DIR="${CMAKE_BINARY_DIR}/capture"
+  DUALCAP_DAHLQUIST_FMU="${CMAKE_BINARY_DIR}/tests/master/fmus/dahlquist.fmu"
+  DUALCAP_FEEDTHROUGH_FMU="${CMAKE_BINARY_DIR}/tests/master/fmus/feedthrough.fmu"
+  TEST_FMU_DIR="${CMAKE_BINARY_DIR}/tests/master/fmus"
+  TEST_FMU_SOURCE_DIR="${_master_tests}/test_fmus"
+  TEST_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/scratch")

@@ -61,9 +61,13 @@ TEST_F(CliRefusals, BadTimesAndNumbers) {
   expect_usage_error({"simulate", d, "--stop", "nan"}, e + "--stop: \"nan\" is not a finite number");
   expect_usage_error({"simulate", d, "--start", "NaN"}, e + "--start: \"NaN\" is not a finite number");
   expect_usage_error({"simulate", d, "--stop", "inf"}, e + "--stop: \"inf\" is not a finite number");
-  expect_usage_error({"simulate", d, "--stop", "1e400"}, e + "--stop: \"1e400\" is not a finite number");
+  // Issue 15: a number beyond a double's range is called that, not "not a number".
+  expect_usage_error({"simulate", d, "--stop", "1e400"}, e + "--stop: \"1e400\" is beyond the range of a double");
   expect_usage_error({"simulate", d, "--step", "-inf"}, e + "--step: \"-inf\" is not a finite number");
+  // Issue 15: far fewer steps than the grid's 1e12 guard are refused, unless --force.
   expect_usage_error({"simulate", d, "--step", "1e-300", "--stop", "1"},
+                     e + "--step 1e-300 s over the run from start to stop (1 s) is");
+  expect_usage_error({"simulate", d, "--step", "1e-300", "--stop", "1", "--force"},
                      e + "communication step must be at most 1e12 steps from start to stop (got 1e-300)");
   expect_usage_error({"simulate", d, "--output-interval", "-1"},
                      e + "output interval must be a positive integer multiple of the communication step");
@@ -76,7 +80,7 @@ TEST_F(CliRefusals, BadStartValues) {
   const std::string e = "dualcap simulate: error: --set";
   expect_usage_error({"simulate", d, "--set", "k=nan"}, e + " k: \"nan\" is not a number (Real)");
   expect_usage_error({"simulate", d, "--set", "k=NAN"}, e + " k: \"NAN\" is not a number (Real)");
-  expect_usage_error({"simulate", d, "--set", "k=1e400"}, e + " k: \"1e400\" is not a number (Real)");
+  expect_usage_error({"simulate", d, "--set", "k=1e400"}, e + " k: \"1e400\" is beyond the range of a double");
   expect_usage_error({"simulate", d, "--set", "k="}, e + " k: \"\" is not a number (Real)");
   expect_usage_error({"simulate", d, "--set", "k"}, e + ": \"k\" is not NAME=VALUE");
   expect_usage_error({"simulate", d, "--set", "=1"}, e + ": \"=1\" is not NAME=VALUE");

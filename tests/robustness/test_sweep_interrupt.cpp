@@ -1,4 +1,4 @@
-// SIGINT and SIGTERM of `dualcap sweep`, with worker threads and with --isolate children: the
+// SIGINT, SIGTERM, SIGHUP and SIGPIPE of `dualcap sweep`, with worker threads and with --isolate children: the
 // sweep ends with 128 + the signal, every finished run stays in sweep.csv, TMPDIR (where the FMUs
 // are unpacked) is empty again and no child process is left. A second signal ends a sweep whose
 // run hangs; a SIGKILLed parent takes its children with it.
@@ -76,7 +76,14 @@ class SweepInterrupt : public ::testing::TestWithParam<int> {
   testing_support::ScratchDir work_{"interrupt-work"};
 };
 
-std::string signal_name(const ::testing::TestParamInfo<int>& info) { return info.param == SIGINT ? "SIGINT" : "SIGTERM"; }
+std::string signal_name(const ::testing::TestParamInfo<int>& info) {
+  switch (info.param) {
+    case SIGINT: return "SIGINT";
+    case SIGTERM: return "SIGTERM";
+    case SIGHUP: return "SIGHUP";
+    default: return "SIGPIPE";
+  }
+}
 
 // Worker threads: the runs in flight finish, their engines (and unpacked FMUs) go.
 TEST_P(SweepInterrupt, ThreadsStopInOrder) {
@@ -120,7 +127,8 @@ TEST_P(SweepInterrupt, ASecondSignalEndsAHangingThreadedSweep) {
   EXPECT_TRUE(tmp_.empty()) << tmp_.listing();
 }
 
-INSTANTIATE_TEST_SUITE_P(Signals, SweepInterrupt, ::testing::Values(SIGINT, SIGTERM), signal_name);
+// Issue 15: a closed terminal (SIGHUP) and kill -PIPE end a sweep in the same order.
+INSTANTIATE_TEST_SUITE_P(Signals, SweepInterrupt, ::testing::Values(SIGINT, SIGTERM, SIGHUP, SIGPIPE), signal_name);
 
 TEST(SweepInterruptKill, ChildrenDieWithASigkilledParent) {
   testing_support::ScratchDir tmp("kill-tmp"), capture("kill-capture"), work("kill-work");

@@ -137,7 +137,10 @@ TEST_F(SystemCli, RefusesBadFlagsWithExitTwo) {
       {{"--algorithm", "newton"}, "--algorithm: \"newton\" is not gauss-seidel or jacobi"},
       {{"--error-tolerance", "1e-6"}, "not available in this version"},
       {{"--refine-step", "0.01"}, "--refine-while SIGNAL and --refine-step H go together"},
-      {{"--refine-while", "ode.x", "--refine-step", "0.01"}, "the signal is Real, not Boolean"},
+      {{"--refine-while", "ode.x", "--refine-step", "0.001"}, "the signal is Real, not Boolean"},
+      // Issue 15: a refinement step no finer than the step would silently refine nothing.
+      {{"--refine-while", "ode.x", "--refine-step", "0.01"}, "--refine-step 0.01 is not finer than the communication step 0.01"},
+      {{"--refine-while", "ode.x", "--refine-step", "0.1"}, "--refine-step 0.1 is not finer than the communication step"},
       {{"--input", "in.csv"}, "--input drives the inputs of a single FMU"},
       {{"--set", "ode.nope=1"}, "--set ode.nope: component \"ode\""},
       {{"--set", "ft.real_in=1"}, "the input is driven by ode.x"},

@@ -1,10 +1,11 @@
 #include "dualcap/sweep/case_run.hpp"
 
 #include <cerrno>
-#include <fstream>
 #include <stdexcept>
 #include <system_error>
 
+#include "dualcap/master/algorithm/step_checks.hpp"
+#include "dualcap/master/io/atomic_file.hpp"
 #include "dualcap/sweep/parameter_table.hpp"
 #include "dualcap/sweep/trajectory_csv.hpp"
 #include "dualcap/scenario/run_summary.hpp"
@@ -13,11 +14,7 @@
 namespace dualcap::sweep {
 namespace {
 
-void write_text(const std::filesystem::path& file, const std::string& content) {
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  out << content;
-  if (!out.flush()) throw std::runtime_error("cannot write " + file.string() + ": " + std::generic_category().message(errno));
-}
+using master::write_file_atomically;
 
 }  // namespace
 
@@ -44,25 +41,36 @@ std::string case_manifest(const CaseSettings& s) {
 
 CaseReport run_case(const CaseSettings& s) {
   if (!s.engine) throw std::invalid_argument("case: no engine");
-  s.spec.validate();  // before any file is written
+  // Everything that can be checked before a file is touched: the spec, the output interval, the
+  // engine (a bad --system). Every file is written atomically (master::AtomicFile), so a refused
+  // or interrupted case leaves an earlier case's files in DIR as they were.
+  s.spec.validate();
+  if (s.output_interval > 0.0) {
+    master::check_output_interval(s.output_interval, s.spec.scenario.communication_step, "--output-interval");
+  }
+  const auto engine = s.engine();
   std::filesystem::create_directories(s.out_dir);
   CaseReport report;
   report.trajectory = s.out_dir / "trajectory.csv";
   report.summary_json = s.out_dir / "summary.json";
   report.case_json = s.out_dir / "case.json";
-  write_text(report.case_json, case_manifest(s));
 
-  const auto engine = s.engine();
   TrajectoryCsv trajectory(report.trajectory, s.output_interval);
   try {
     report.summary = engine->run(s.spec, &trajectory);
   } catch (...) {
-    trajectory.finish();  // keep what was simulated up to the failure
+    // A run that failed along the way keeps what was simulated up to the failure; one refused
+    // before its first point (the engine's own checks) writes nothing.
+    if (trajectory.rows_written() > 0) {
+      trajectory.finish();
+      write_file_atomically(report.case_json, case_manifest(s));
+    }
     throw;
   }
   trajectory.finish();
   report.trajectory_rows = trajectory.rows_written();
-  write_text(report.summary_json, scenario::to_json(report.summary));
+  write_file_atomically(report.case_json, case_manifest(s));
+  write_file_atomically(report.summary_json, scenario::to_json(report.summary));
   return report;
 }
 

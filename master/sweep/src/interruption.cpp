@@ -13,6 +13,10 @@ sigset_t interrupt_signals() {
   sigemptyset(&set);
   sigaddset(&set, SIGINT);
   sigaddset(&set, SIGTERM);
+  sigaddset(&set, SIGHUP);   // the terminal or ssh session went away
+  // kill -PIPE reaches the watcher; a write into a closed pipe raises SIGPIPE in the writing
+  // thread, where it stays blocked, and the write fails with EPIPE, which the writers check.
+  sigaddset(&set, SIGPIPE);
   return set;
 }
 

@@ -1,10 +1,10 @@
 #include "dualcap/sweep/merge.hpp"
 
-#include <fstream>
 #include <map>
 #include <regex>
 #include <stdexcept>
 
+#include "dualcap/master/io/atomic_file.hpp"
 #include "dualcap/sweep/sweep_table.hpp"
 #include "text.hpp"
 
@@ -41,6 +41,21 @@ std::optional<Manifest> read_manifest(const std::filesystem::path& table) {
 MergeReport merge_tables(const std::filesystem::path& out, std::span<const std::filesystem::path> shards,
                          std::optional<std::size_t> expected_runs) {
   if (shards.empty()) throw std::invalid_argument("merge: no shard tables");
+  // merge reads its shards and never writes them: OUT may not be one, and the sweep.json
+  // written beside OUT may not be a shard's (shard K/N would become 1/1, and --resume on that
+  // shard refused).
+  const std::filesystem::path out_manifest = std::filesystem::absolute(out).parent_path() / "sweep.json";
+  for (const auto& shard : shards) {
+    if (master::same_file(out, shard)) {
+      throw std::invalid_argument("OUT " + out.string() + " is the shard " + shard.string() +
+                                  ": merge never rewrites its inputs; choose another OUT");
+    }
+    const auto shard_manifest = shard.parent_path() / "sweep.json";
+    if (std::filesystem::exists(shard_manifest) && master::same_file(out_manifest, shard_manifest)) {
+      throw std::invalid_argument("OUT " + out.string() + " is in the folder of the shard " + shard.string() +
+                                  ", whose sweep.json merge would replace: write OUT into another folder");
+    }
+  }
   MergeReport report;
   std::string header;
   std::vector<SweepRow> rows;
@@ -105,10 +120,7 @@ MergeReport merge_tables(const std::filesystem::path& out, std::span<const std::
   if (!out.parent_path().empty()) std::filesystem::create_directories(out.parent_path());
   report.rows = rows.size();
   write_sorted_table(out, header, std::move(rows));
-  if (first_manifest) {
-    const std::filesystem::path manifest = out.parent_path() / "sweep.json";
-    std::ofstream(manifest, std::ios::binary | std::ios::trunc) << first_manifest->without_shard;
-  }
+  if (first_manifest) master::write_file_atomically(out_manifest, first_manifest->without_shard);
   return report;
 }
 

@@ -3,15 +3,19 @@
 #include <atomic>
 #include <cerrno>
 #include <chrono>
+#include <cmath>
+#include <optional>
+#include <utility>
 #include <cstdio>
 #include <exception>
-#include <fstream>
+#include <functional>
 #include <mutex>
 #include <stdexcept>
 #include <system_error>
 #include <thread>
 #include <unordered_set>
 
+#include "dualcap/master/io/atomic_file.hpp"
 #include "dualcap/sweep/sweep_table.hpp"
 #include "dualcap/scenario/run_summary.hpp"
 #include "text.hpp"
@@ -21,10 +25,21 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-void write_text(const std::filesystem::path& file, const std::string& content) {
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  out << content;
-  if (!out.flush()) throw std::runtime_error("cannot write " + file.string() + ": " + std::generic_category().message(errno));
+// --resume's check of OUT/sweep.json: missing, not ours, or another sweep's, each said as such.
+void check_manifest(const std::filesystem::path& file, const std::string& expected) {
+  const auto advice = "resume with the same options, or choose another --out";
+  if (!std::filesystem::exists(file)) {
+    throw std::invalid_argument(file.string() + " is missing: without it the rows of sweep.csv cannot be told to belong to this " +
+                                "sweep; " + advice);
+  }
+  const std::string content = text::read_file(file);
+  if (content.find("\"format\": \"dualcap sweep 1\"") == std::string::npos) {
+    throw std::invalid_argument(file.string() + " is not a sweep.json written by dualcap sweep (no \"format\": \"dualcap sweep 1\"); " +
+                                advice);
+  }
+  if (content != expected) {
+    throw std::invalid_argument(file.string() + " describes another sweep (engine, design, --set or shard differ): " + advice);
+  }
 }
 
 // The run ids the design gives the rows found, checked value by value: --resume into a
@@ -51,13 +66,18 @@ void check_rows_belong(const SweepTable& table, const SweepSettings& s, const st
   }
 }
 
+// sweep.csv, appended to row by row by the workers. A new sweep's files (sweep.json and the
+// header) are made only when its first run is recorded: a sweep that cannot start (no engine, a
+// bad --system) or is stopped before any run finished leaves the directory as it was, so the
+// same command, fixed, is not refused for a header-only table.
 class TableAppender {
  public:
-  TableAppender(const std::filesystem::path& file, Progress& progress) : label_(file.string()), progress_(progress) {
-    file_ = std::fopen(file.c_str(), "ae");  // e: not inherited by --isolate children
-    if (file_ == nullptr) throw std::runtime_error("cannot open " + label_ + ": " + std::generic_category().message(errno));
+  // `create_files`: makes sweep.json and the header of a new table (empty for --resume).
+  TableAppender(const std::filesystem::path& file, Progress& progress, std::function<void()> create_files)
+      : file_name_(file), label_(file.string()), progress_(progress), create_files_(std::move(create_files)) {}
+  ~TableAppender() {
+    if (file_ != nullptr) std::fclose(file_);
   }
-  ~TableAppender() { std::fclose(file_); }
   TableAppender(const TableAppender&) = delete;
   TableAppender& operator=(const TableAppender&) = delete;
 
@@ -66,25 +86,54 @@ class TableAppender {
     line += '\n';
     append_line(line, !record.summary);
   }
-  // A row formatted elsewhere (an --isolate child), with its line break.
+  // A row formatted elsewhere (an --isolate child), with its line break. Never throws (it runs
+  // on the workers): an I/O error is kept for error().
   void append_line(const std::string& line, bool failed) {
     const std::lock_guard lock(mutex_);
-    // One write and a flush per row: an interruption loses at most the row being written,
-    // which read_sweep_table() then drops.
-    std::fwrite(line.data(), 1, line.size(), file_);
-    if (std::fflush(file_) != 0 && error_.empty()) error_ = "cannot write " + label_ + ": " + std::generic_category().message(errno);
     ++ran_;
     if (failed) ++failed_;
     progress_.advance(failed);
+    if (!open() || !error_.empty()) return;
+    // One write() per row (unbuffered): a signal ends the process before or after a row, never
+    // inside one; a full disk may still cut one, which read_sweep_table() then drops.
+    if (std::fwrite(line.data(), 1, line.size(), file_) != line.size()) {
+      error_ = "cannot write " + label_ + ": " + std::generic_category().message(errno);
+    }
+  }
+  // Makes the files of a new sweep even without a row (a shard without runs); may throw.
+  void make_files() {
+    const std::lock_guard lock(mutex_);
+    if (create_files_) std::exchange(create_files_, nullptr)();
   }
   [[nodiscard]] std::size_t ran() const { return ran_; }
   [[nodiscard]] std::size_t failed() const { return failed_; }
   [[nodiscard]] const std::string& error() const { return error_; }
 
  private:
+  bool open() noexcept {
+    if (file_ != nullptr) return true;
+    if (!error_.empty()) return false;
+    try {
+      if (create_files_) std::exchange(create_files_, nullptr)();
+    } catch (const std::exception& e) {
+      error_ = e.what();
+      return false;
+    }
+    file_ = std::fopen(file_name_.c_str(), "ae");  // e: not inherited by --isolate children
+    if (file_ == nullptr) {
+      error_ = "cannot open " + label_ + ": " + std::generic_category().message(errno);
+      return false;
+    }
+    // Unbuffered: each row goes out in one write(), which a signal cannot cut in half.
+    std::setvbuf(file_, nullptr, _IONBF, 0);
+    return true;
+  }
+
+  std::filesystem::path file_name_;
   std::FILE* file_ = nullptr;
   std::string label_;
   Progress& progress_;
+  std::function<void()> create_files_;
   std::mutex mutex_;
   std::size_t ran_ = 0;
   std::size_t failed_ = 0;
@@ -109,6 +158,22 @@ RunRecord failed_record(const SweepSettings& s, std::size_t id, std::string erro
   return record;
 }
 
+// The first non-finite number of a run's summary, by its sweep.csv column; nullopt if none. A
+// run whose values overflowed is recorded as failed, with that column and the time, not as a
+// row of inf that the maps and --resume would take for a result.
+std::optional<std::string> non_finite_field(const scenario::RunSummary& s) {
+  const std::pair<const char*, double> fields[] = {{"decided_time", s.verdict.time},       {"end_time", s.end_time},
+                                                   {"final_target_omega", s.final_target_spin},
+                                                   {"final_base_omega", s.final_base_spin}, {"max_normal_force", s.max_normal_force}};
+  for (const auto& [name, value] : fields) {
+    if (!std::isfinite(value)) {
+      return std::string(name) + " is " + text::number(value) + " at t = " + text::number(s.end_time) +
+             " s: a parameter out of its physical range?";
+    }
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 RunRecord run_point(RunEngine& engine, const SweepSettings& s, std::size_t id) {
@@ -120,6 +185,10 @@ RunRecord run_point(RunEngine& engine, const SweepSettings& s, std::size_t id) {
   try {
     const RunSpec spec = run_spec(s.base, *s.design, id);
     record.summary = engine.run(spec);
+    if (const auto error = non_finite_field(*record.summary)) {
+      record.summary.reset();
+      record.error = *error;
+    }
   } catch (const std::exception& e) {
     record.error = e.what();
   } catch (...) {
@@ -158,14 +227,12 @@ SweepReport run_sweep(const SweepSettings& s) {
   report.shard_runs = s.shard.size_of(s.design->size());
 
   std::unordered_set<std::size_t> done;
+  bool created_here = false;  // a new sweep: sweep.csv and sweep.json are this invocation's to make
   if (std::filesystem::exists(table_file)) {
     if (!s.resume) {
       throw std::invalid_argument(table_file.string() + " exists: --resume finishes that sweep, or choose another --out");
     }
-    if (!std::filesystem::exists(manifest_file) || text::read_file(manifest_file) != manifest) {
-      throw std::invalid_argument(manifest_file.string() + " describes another sweep (engine, design, --set or shard differ): " +
-                                  "resume with the same options, or choose another --out");
-    }
+    check_manifest(manifest_file, manifest);
     SweepTable table = read_sweep_table(table_file);
     if (table.header != header) {
       throw std::invalid_argument(table_file.string() + ": its columns differ from this sweep's");
@@ -175,8 +242,7 @@ SweepReport run_sweep(const SweepSettings& s) {
     // A row cut by the interruption goes, so that appending starts on a fresh line.
     if (table.dropped_partial_line) write_sorted_table(table_file, header, std::move(table.rows));
   } else {
-    write_text(manifest_file, manifest);
-    write_text(table_file, header + "\n");
+    created_here = true;
   }
   report.already_done = done.size();
 
@@ -192,7 +258,14 @@ SweepReport run_sweep(const SweepSettings& s) {
 
   Progress progress(pending.size(), s.progress);
   {
-    TableAppender appender(table_file, progress);
+    std::function<void()> create_files;
+    if (created_here) {
+      create_files = [&] {
+        master::write_file_atomically(manifest_file, manifest);
+        master::write_file_atomically(table_file, header + "\n");
+      };
+    }
+    TableAppender appender(table_file, progress, std::move(create_files));
     std::atomic<std::size_t> next{0};
     std::atomic<bool> abort{false};
     std::mutex error_mutex;
@@ -253,6 +326,14 @@ SweepReport run_sweep(const SweepSettings& s) {
     }  // the jthreads join here
     if (engine_error) std::rethrow_exception(engine_error);
     if (!appender.error().empty()) throw std::runtime_error(appender.error());
+    // Stopped before any run finished: nothing to record, nothing written.
+    if (appender.ran() == 0 && s.stop.stop_requested()) {
+      progress.finish();
+      report.interrupted = true;
+      report.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+      return report;
+    }
+    appender.make_files();  // a shard without runs still gets its (empty) table
     report.ran = appender.ran();
     report.failed = appender.failed();
   }

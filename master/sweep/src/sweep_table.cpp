@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "dualcap/master/io/atomic_file.hpp"
 #include "text.hpp"
 
 namespace dualcap::sweep {
@@ -95,21 +96,15 @@ SweepTable read_sweep_table(const std::filesystem::path& file) {
 
 void write_sorted_table(const std::filesystem::path& file, const std::string& header, std::vector<SweepRow> rows) {
   std::stable_sort(rows.begin(), rows.end(), [](const SweepRow& a, const SweepRow& b) { return a.id < b.id; });
-  const std::filesystem::path temporary = file.string() + ".sorting";
-  {
-    std::FILE* out = std::fopen(temporary.c_str(), "w");
-    if (out == nullptr) throw std::runtime_error("cannot create " + temporary.string() + ": " + std::generic_category().message(errno));
-    std::fputs(header.c_str(), out);
-    std::fputc('\n', out);
-    for (const SweepRow& row : rows) {
-      std::fwrite(row.line.data(), 1, row.line.size(), out);
-      std::fputc('\n', out);
-    }
-    const bool failed = std::fflush(out) != 0 || std::ferror(out) != 0;
-    std::fclose(out);
-    if (failed) throw std::runtime_error("cannot write " + temporary.string() + ": " + std::generic_category().message(errno));
+  // Atomic: a reader (and a signal) sees the old or the new table, never half of one.
+  master::AtomicFile out(file);
+  out.write(header);
+  out.write("\n");
+  for (const SweepRow& row : rows) {
+    out.write(row.line);
+    out.write("\n");
   }
-  std::filesystem::rename(temporary, file);  // atomic: a reader sees the old or the new table
+  out.commit();
 }
 
 }  // namespace dualcap::sweep

@@ -54,7 +54,11 @@ std::string read_file(const std::filesystem::path& file) {
   if (!in) throw std::runtime_error("cannot read " + file.string() + ": " + std::generic_category().message(errno));
   std::ostringstream content;
   content << in.rdbuf();
-  return content.str();
+  std::string text = content.str();
+  // A UTF-8 byte-order mark (spreadsheets and some editors write one) is not content: left in,
+  // it would sit invisibly in the first name of a grid or header and in its messages.
+  if (text.starts_with("\xEF\xBB\xBF")) text.erase(0, 3);
+  return text;
 }
 
 std::string csv_quoted(std::string_view text) {

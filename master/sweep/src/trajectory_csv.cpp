@@ -3,8 +3,11 @@
 #include <array>
 #include <cerrno>
 #include <charconv>
+#include <cmath>
 #include <stdexcept>
 #include <system_error>
+
+#include "text.hpp"
 
 namespace dualcap::sweep {
 namespace {
@@ -60,23 +63,40 @@ std::vector<std::string> trajectory_columns() {
   return names;
 }
 
-TrajectoryCsv::TrajectoryCsv(const std::filesystem::path& file, double output_interval)
-    : label_(file.string()), interval_(output_interval) {
+namespace {
+
+// Checked before anything is written, so that the interval's own error comes first.
+double checked_interval(double output_interval) {
   if (!(output_interval >= 0.0)) {
     throw std::invalid_argument("output interval must be >= 0 (got " + std::to_string(output_interval) + ")");
   }
-  file_.reset(std::fopen(file.c_str(), "w"));
-  if (!file_) throw std::runtime_error("cannot create " + label_ + ": " + std::generic_category().message(errno));
+  return output_interval;
+}
+
+// Throws (allocating only then) at the first infinite or NaN column of `row`.
+void require_finite(const TrajectoryRow& row) {
+  for_each_column(row, [&](const char* name, double value) {
+    if (std::isfinite(value)) return;
+    throw std::runtime_error(std::string("\"") + name + "\" is " + text::number(value) + " at t = " + text::number(row.time) +
+                             " s: the run is stopped there (the rows before it are kept); check the parameters for values " +
+                             "out of their physical range");
+  });
+}
+
+}  // namespace
+
+TrajectoryCsv::TrajectoryCsv(const std::filesystem::path& file, double output_interval)
+    : file_(file), interval_(checked_interval(output_interval)) {
   bool first = true;
   for_each_column(TrajectoryRow{}, [&](const char* name, double) {
-    std::fprintf(file_.get(), first ? "\"%s\"" : ",\"%s\"", name);
+    std::fprintf(file_.stream(), first ? "\"%s\"" : ",\"%s\"", name);
     first = false;
   });
-  std::fputc('\n', file_.get());
+  std::fputc('\n', file_.stream());
 }
 
 void TrajectoryCsv::write(const TrajectoryRow& row) {
-  std::FILE* out = file_.get();
+  std::FILE* out = file_.stream();
   bool first = true;
   for_each_column(row, [&](const char*, double value) {
     std::array<char, 33> buffer{};
@@ -91,6 +111,7 @@ void TrajectoryCsv::write(const TrajectoryRow& row) {
 }
 
 void TrajectoryCsv::on_point(const scenario::RunSignals&, const TrajectoryRow& row) {
+  require_finite(row);
   // Half a microsecond of slack: points lie on an integer tick grid, the interval may not.
   if (rows_ == 0 || row.time >= next_time_ - 5e-7) {
     write(row);
@@ -103,12 +124,10 @@ void TrajectoryCsv::on_point(const scenario::RunSignals&, const TrajectoryRow& r
 }
 
 void TrajectoryCsv::finish() {
-  if (!file_) return;
+  if (file_.committed()) return;
   if (!last_written_) write(last_);
   last_written_ = true;
-  if (std::fflush(file_.get()) != 0 || std::ferror(file_.get()) != 0) {
-    throw std::runtime_error("cannot write " + label_ + ": " + std::generic_category().message(errno));
-  }
+  file_.commit();
 }
 
 }  // namespace dualcap::sweep

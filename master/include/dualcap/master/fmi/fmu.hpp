@@ -21,6 +21,9 @@ struct LoadOptions {
   ArchiveLimits limits;
   std::filesystem::path temp_parent;  // where the private directory is made; empty: $TMPDIR or /tmp
   Logger logger;                      // inherited by the instances
+  // A system: an input of a component that no connection drives (it keeps its start value for
+  // the whole run) is refused (LoadError) instead of reported as a warning.
+  bool strict = false;
 };
 
 class Fmu {

@@ -85,6 +85,7 @@ class Instance {
   std::unique_ptr<LogContext> log_;  // stable address: the FMU keeps a pointer to it
   fmi2::fmi2Component component_ = nullptr;
   Phase phase_ = Phase::Instantiated;
+  bool stepped_ = false;  // a step succeeded: a later fmi2Get* failure is not about the parameters
 };
 
 }  // namespace dualcap::master

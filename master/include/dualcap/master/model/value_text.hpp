@@ -18,6 +18,10 @@ namespace dualcap::master::model {
 [[nodiscard]] std::optional<std::int32_t> parse_integer(std::string_view text) noexcept;
 [[nodiscard]] std::optional<bool> parse_boolean(std::string_view text) noexcept;
 
+// For a number that does not fit a double ("1e400", "1e-400"): why, for a message ("is beyond the
+// range of a double (largest 1.8e308)"); nullopt for any other text, number or not.
+[[nodiscard]] std::optional<std::string> real_range_problem(std::string_view text);
+
 // A value of the given type; Enumeration values are integers. String is taken verbatim.
 [[nodiscard]] std::optional<Value> parse_value(VariableType type, std::string_view text);
 

@@ -1,6 +1,11 @@
 // Results as CSV in the form of the FMI cross-check: a header with "time" and the channel names
 // quoted exactly as in the model description, then one row per output point; numbers as C's
 // %.17g (locale-independent, round-trip exact), booleans 0/1, strings quoted ("" for ").
+//
+// A file is written through AtomicFile: it replaces an existing file only once the run has
+// started (on_start) and ended (on_end, completed or failed: a failed run keeps its rows up to
+// the failure); a run refused before it starts, or ended by a signal, leaves the file as it was.
+// Every row is checked as it is written, so a closed standard output ends the run at once.
 #pragma once
 
 #include <cstdio>
@@ -11,31 +16,32 @@
 #include <string_view>
 #include <vector>
 
+#include "dualcap/master/io/atomic_file.hpp"
 #include "dualcap/master/observer/observer.hpp"
 
 namespace dualcap::master {
 
 class CsvWriter final : public Observer {
  public:
-  // Writes to a file it creates (throws std::runtime_error when it cannot).
+  // Writes to `file` through a temporary beside it (throws std::runtime_error when it cannot).
   explicit CsvWriter(const std::filesystem::path& file);
   // Writes to a stream it does not own (e.g. stdout).
   explicit CsvWriter(std::FILE* stream, std::string label = "standard output");
 
   void on_start(std::span<const Channel> channels) override;
   void on_step(double time, const Sample& sample) override;
-  // Flushes; throws std::runtime_error when anything could not be written.
+  // Flushes (a file: and renames it into place); throws std::runtime_error when anything could
+  // not be written.
   void on_end(double time, RunEnd how) override;
 
  private:
-  struct FileCloser {
-    void operator()(std::FILE* file) const noexcept { std::fclose(file); }
-  };
   void put(std::string_view text);
+  void check_written();
   void put_number(double value);
   void put_quoted(std::string_view text);
 
-  std::unique_ptr<std::FILE, FileCloser> owned_;
+  std::unique_ptr<AtomicFile> owned_;
+  bool started_ = false;
   std::FILE* out_ = nullptr;
   std::string label_;
   std::size_t channel_count_ = 0;

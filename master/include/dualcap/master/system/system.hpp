@@ -52,6 +52,9 @@ class System {
   [[nodiscard]] std::string unit_of(const Port& port) const;
   // The coupling that drives `port` (an input), if any.
   [[nodiscard]] std::optional<std::size_t> driver_of(const Port& port) const;
+  // The inputs of components that no connection drives, in component and variable order: they
+  // keep their start value for the whole run (a deleted connection looks just like this).
+  [[nodiscard]] std::vector<Port> undriven_inputs() const;
 
  private:
   System() = default;

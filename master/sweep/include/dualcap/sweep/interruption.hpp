@@ -1,9 +1,9 @@
-// SIGINT and SIGTERM turned into a stop request, so that an interrupted sweep ends in order:
+// SIGINT, SIGTERM, SIGHUP and SIGPIPE turned into a stop request, so that an interrupted sweep ends in order:
 // no new run starts, its engines (and the FMUs they unpacked) are destroyed, --isolate's
 // children are killed and their temporary directories removed, sweep.csv keeps every
 // finished run (--resume continues).
 //
-// The constructor blocks the two signals in the calling thread, so every thread it starts
+// The constructor blocks the four signals in the calling thread, so every thread it starts
 // afterwards (the sweep's workers) has them blocked too, and one watcher thread takes them with
 // sigtimedwait(). A second signal is not waited for: it is raised again with the signals
 // unblocked in the watcher, so the process ends at once (TempDir's handler still removes the

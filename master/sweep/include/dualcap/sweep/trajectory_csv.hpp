@@ -3,6 +3,10 @@
 // %.17g. Columns: the base, joint angles and target (positions and rates), the drawing points
 // (shoulder, elbow, wrist, tip-sphere centre of each arm; base corners), contact flags, normal
 // forces, target-base distance, sequence phase and impact counts.
+//
+// Written through master::AtomicFile: the file appears (or replaces an earlier one) at finish()
+// only. A point with an infinite or NaN value ends the run with an error naming the column and
+// the time; finish() then still keeps the rows before it.
 #pragma once
 
 #include <cstdio>
@@ -11,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "dualcap/master/io/atomic_file.hpp"
 #include "dualcap/sweep/run_engine.hpp"
 
 namespace dualcap::sweep {
@@ -22,21 +27,19 @@ class TrajectoryCsv final : public RunObserver {
  public:
   // output_interval: time between rows, s (0: every communication point). The first point and
   // the last point seen are always written. Throws std::runtime_error if the file cannot be made.
+  // A point with a non-finite value: std::runtime_error naming the column and the time.
   TrajectoryCsv(const std::filesystem::path& file, double output_interval);
 
   void on_point(const scenario::RunSignals& signals, const TrajectoryRow& row) override;
-  // Writes the last point if it was not yet, flushes; std::runtime_error on a write error.
+  // Writes the last point if it was not yet and puts the file in place; std::runtime_error on a
+  // write error. Without it the file is not written at all.
   void finish();
   [[nodiscard]] long rows_written() const noexcept { return rows_; }
 
  private:
-  struct FileCloser {
-    void operator()(std::FILE* file) const noexcept { std::fclose(file); }
-  };
   void write(const TrajectoryRow& row);
 
-  std::unique_ptr<std::FILE, FileCloser> file_;
-  std::string label_;
+  master::AtomicFile file_;
   double interval_ = 0.0;
   double next_time_ = 0.0;
   long rows_ = 0;

@@ -1,0 +1,57 @@
+// The communication step of the capture model's runs (case, sweep, reproduce, demo, bench)
+// checked against the run before anything starts: refused when it does not fit the end time or
+// gives more steps than master::kStepCountLimit (unless --force), warned about when it lies far
+// outside the range the accuracy table covers.
+#pragma once
+
+#include <cstdio>
+#include <set>
+#include <stdexcept>
+#include <string>
+
+#include "arguments.hpp"
+#include "dualcap/master/algorithm/step_checks.hpp"
+#include "dualcap/sweep/design.hpp"
+#include "dualcap/sweep/run_spec.hpp"
+
+namespace dualcap::cli {
+
+inline constexpr Flag kForceFlag{"--force", "", Arity::Switch,
+                                 "run even when a step gives more than 1e7 communication steps"};
+
+struct StepNames {
+  const char* step = "step";
+  const char* end = "end_time";
+};
+
+// Throws UsageError; adds a warning (once per distinct text) to `warnings`.
+inline void check_step(double step, double end_time, bool force, std::set<std::string>& warnings, StepNames names = {}) {
+  try {
+    master::check_step_fits_run(end_time, step, force, {names.step, names.end, "--force"});
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  if (const auto warning = master::step_accuracy_warning(step, names.step)) warnings.insert(*warning);
+}
+
+inline void check_step(const sweep::RunSpec& spec, bool force, std::set<std::string>& warnings) {
+  check_step(spec.scenario.communication_step, spec.options.rules.end_time, force, warnings);
+}
+
+// Every point of a design (a grid or Monte Carlo draws may vary step and end_time).
+inline void check_steps(const sweep::RunSpec& base, const sweep::Design& design, bool force, std::set<std::string>& warnings) {
+  for (std::size_t id = 0; id < design.size(); ++id) {
+    const sweep::RunSpec spec = sweep::run_spec(base, design, id);
+    try {
+      check_step(spec, force, warnings);
+    } catch (const UsageError& e) {
+      throw UsageError("run " + std::to_string(id) + ": " + e.what());
+    }
+  }
+}
+
+inline void print_warnings(const char* command, const std::set<std::string>& warnings) {
+  for (const std::string& w : warnings) std::fprintf(stderr, "dualcap %s: warning: %s\n", command, w.c_str());
+}
+
+}  // namespace dualcap::cli
