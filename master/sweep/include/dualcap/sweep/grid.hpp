@@ -1,7 +1,7 @@
 // A grid of parameter values: the cartesian product of one list of values per parameter.
 //
 // Grid file format, one axis per line (blank lines and text after '#' are ignored):
-//     control.tracking_angle = 90:45:5        # start:stop:step, stop included
+//     controller.control.tracking_angle = 90:45:5   # start:stop:step, stop included
 //     control.speed_ratio    = 1, 5, 9        # a list
 //     contact.friction       = 0.1            # a single value
 // NAME is a parameter of the table (dualcap sweep --list-parameters). A range runs from start
