@@ -38,6 +38,8 @@ constexpr std::array kFlags{
     Flag{"--report-only", "", Arity::Switch, "run nothing: write REPRODUCTION.md from the sweep.csv files in DIR"},
     Flag{"--no-cases", "", Arity::Switch, "skip Cases 1-3 (their figures)"},
     Flag{"--no-figures", "", Arity::Switch, "no outcome maps and case figures"},
+    Flag{"--draws", "N", Arity::One, "probability maps: runs per grid cell under the start's uncertainty (default 16)"},
+    Flag{"--no-probability-maps", "", Arity::Switch, "skip the probability maps of the default reading"},
     kProgressFlag,
     Flag{"--list-variants", "", Arity::Switch, "list the variants with what each tests, and exit"},
 };
@@ -86,6 +88,43 @@ struct Plan {
   bool resume = false, cases = true, figures = true;
   sweep::ProgressMode progress = sweep::ProgressMode::automatic;
 };
+
+// The start's uncertainty of the probability maps (master/sweep/examples/start_uncertainty.dist).
+constexpr const char* kStartUncertainty =
+    "plant.init.target.dx = uniform -0.001 0.001\n"
+    "plant.init.target.dy = uniform -0.001 0.001\n"
+    "plant.init.target.omega = uniform 2.85 3.15\n";
+
+// The default reading's grid, each cell `draws` times under the start's uncertainty; the
+// per-cell sweep and its maps in DIR/probability/.
+reproduction::ProbabilityMaps run_probability_maps(const Plan& plan, const sweep::GridDesign& grid, std::size_t draws,
+                                                   bool report_only) {
+  const fs::path dir = plan.out / "probability";
+  reproduction::ProbabilityMaps maps;
+  maps.per_cell = draws;
+  maps.draws = "target dx, dy uniform in +-1 mm and its spin uniform in 3 rad/s +-5 %";
+  maps.directory = "probability";
+  if (!report_only) {
+    sweep::SweepSettings settings;
+    settings.out_dir = dir;
+    settings.design = std::make_shared<sweep::PerCellDesign>(grid, sweep::parse_distributions(kStartUncertainty, "start"),
+                                                             draws, 1);
+    settings.engine = plan.engine.factory;
+    settings.engine_name = plan.engine.name;
+    settings.jobs = plan.jobs;
+    settings.resume = plan.resume;
+    settings.progress = plan.progress;
+    const sweep::SweepReport r = sweep::run_sweep(settings);
+    if (!r.complete) throw std::runtime_error("probability maps: the sweep did not complete");
+    maps.wall_seconds = r.wall_seconds;
+    std::printf("reproduce: probability maps: %zu runs (%zu failed) in %.1f s with %u jobs\n", r.ran + r.already_done,
+                r.failed, r.wall_seconds, r.jobs);
+    std::fflush(stdout);
+    if (plan.figures) draw("probability_maps.py", {r.table.string(), "--out", dir.string()}, "probability maps");
+  }
+  maps.results = reproduction::read_sweep_results(dir / "sweep.csv");
+  return maps;
+}
 
 // One variant's sweep (and cases); returns its wall time.
 double run_variant(const Plan& plan, const reproduction::Variant& variant) {
@@ -191,7 +230,11 @@ int reproduce_main(std::span<const std::string_view> words) {
   reproduction::ReportContext context{plan.engine.name, utc_now(),
                                       grid_file ? "the grid of " + *grid_file + " (" + grid->description() + ")"
                                                 : "the paper's grid (" + std::to_string(grid->size()) + " runs per sweep)",
-                                      plan.jobs};
+                                      plan.jobs, std::nullopt};
+  if (!args.has("--no-probability-maps")) {
+    const std::size_t draws = whole_number(args, "--draws", 1).value_or(16);
+    context.probability = run_probability_maps(plan, *grid, draws, args.has("--report-only"));
+  }
   const fs::path report = plan.out / "REPRODUCTION.md";
   fs::create_directories(plan.out);
   master::write_file_atomically(report, reproduction::reproduction_report(context, results));

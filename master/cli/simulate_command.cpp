@@ -32,6 +32,8 @@ constexpr std::array kFlags{
     Flag{"--output", "FILE.csv", Arity::One, "results file (default: standard output)"},
     Flag{"--variables", "NAME", Arity::List, "variables to record (default: all outputs; a system's: its output connectors, else every component output)"},
     Flag{"--force", "", Arity::Switch, "run even when the step gives more than 1e7 communication steps"},
+    Flag{"--tolerance", "TOL", Arity::One,
+         "relative tolerance for fmi2SetupExperiment (toleranceDefined; default: DefaultExperiment tolerance)"},
     Flag{"--log-level", "LEVEL", Arity::One, "error, warning (default), info or debug (debug also turns on the FMU's debug logging)"},
     Flag{"--algorithm", "NAME", Arity::One, "system: gauss-seidel (default, in dependency order) or jacobi"},
     Flag{"--refine-while", "SIGNAL", Arity::Repeated, "system: use --refine-step while this Boolean (component.variable) is true"},
@@ -78,12 +80,14 @@ int simulate_main(std::span<const std::string_view> words) {
   const auto stop = args.number("--stop");
   const auto step = args.number("--step");
   const auto output_interval = args.number("--output-interval");
+  (void)tolerance_flag(args);
   refuse_output_over_inputs(args, file);
 
   const auto fmu = Fmu::load(file, std::move(options));
   const auto& model = fmu->model();
 
   SingleFmuSetup setup;
+  setup.tolerance = tolerance_flag(args);
   for (const auto& assignment : args.values("--set")) setup.start_values.push_back(parse_start_value(model, assignment));
   if (const auto input = args.value("--input")) setup.inputs = InputTable::read(*input, model);
   const auto recorded = args.values("--variables");

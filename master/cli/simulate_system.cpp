@@ -1,6 +1,7 @@
 #include "simulate_system.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 
@@ -73,6 +74,14 @@ void refuse_output_over_inputs(const Arguments& args, const std::string& file) {
                              "--output");
 }
 
+std::optional<double> tolerance_flag(const Arguments& args) {
+  const auto tolerance = args.number("--tolerance");
+  if (tolerance && !(std::isfinite(*tolerance) && *tolerance > 0.0)) {
+    throw UsageError("--tolerance: " + master::model::to_text(*tolerance) + " is not a relative tolerance (finite and > 0)");
+  }
+  return tolerance;
+}
+
 int simulate_system(const Arguments& args, const std::string& file, LoadOptions options) {
   // Numbers are checked before anything is unpacked: a typo costs nothing.
   for (const auto* flag : {"--start", "--stop", "--step", "--output-interval", "--refine-step"}) (void)args.number(flag);
@@ -110,6 +119,7 @@ int simulate_system(const Arguments& args, const std::string& file, LoadOptions 
   if (!args.has("--algorithm") && system.hints().algorithm) {
     setup.algorithm = *parse_coupling_algorithm(*system.hints().algorithm);
   }
+  setup.tolerance = tolerance_flag(args);
   for (const auto& assignment : args.values("--set")) setup.start_values.push_back(parse_system_start_value(system, assignment));
   const auto recorded = args.values("--variables");
   setup.recorded.assign(recorded.begin(), recorded.end());

@@ -1,6 +1,7 @@
 // dualcap simulate FILE.ssd|FILE.ssp: the system half of the simulate subcommand.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "arguments.hpp"
@@ -17,6 +18,11 @@ inline constexpr std::string_view kSystemOnlyFlags[] = {"--algorithm", "--refine
 // after the default stop time names where that stop time came from (`stop_source`), and the
 // step must fit the run (master::check_step_fits_run; --force lifts the step-count limit).
 void check_run_times(const Arguments& args, const master::RunSettings& settings, std::string_view stop_source);
+
+// --tolerance: the relative tolerance handed to every unit's fmi2SetupExperiment with
+// toleranceDefined (as FMPy's --relative-tolerance); nothing: each unit's DefaultExperiment
+// tolerance. Refused unless finite and > 0.
+std::optional<double> tolerance_flag(const Arguments& args);
 
 // --output must not name a file the run reads (the FMU or system, --input, --parameters).
 void refuse_output_over_inputs(const Arguments& args, const std::string& file);

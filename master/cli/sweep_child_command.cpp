@@ -20,7 +20,7 @@ namespace dualcap::cli {
 namespace {
 
 constexpr std::array kFlags{
-    kGridFlag, kSweepSetFlag, kMonteCarloFlag, kSeedFlag, kDistFlag, kEngineFlag, kSystemFlag,
+    kGridFlag, kSweepSetFlag, kMonteCarloFlag, kPerCellFlag, kSeedFlag, kDistFlag, kEngineFlag, kSystemFlag,
     Flag{"--parent-pid", "PID", Arity::One, "the sweep that started this child (it dies with it)"},
 };
 

@@ -28,6 +28,7 @@ constexpr std::array kFlags{
     Flag{"--resume", "", Arity::Switch, "finish the sweep in DIR: skip the run ids already in DIR/sweep.csv"},
     Flag{"--shard", "K/N", Arity::One, "run only the ids with id % N == K - 1 (combine the shards with dualcap merge)"},
     kMonteCarloFlag,
+    kPerCellFlag,
     kSeedFlag,
     kDistFlag,
     kEngineFlag,
@@ -126,7 +127,9 @@ int sweep_main(std::span<const std::string_view> words) {
     return 0;
   }
   const std::array<std::string, 3> figure_args{r.table.string(), "--out", settings.out_dir.string()};
-  const auto figures = sweep::run_figure_script("outcome_maps.py", figure_args);
+  // A per-cell design is drawn as probabilities per cell, any other as one outcome per run.
+  const bool per_cell = dynamic_cast<const sweep::PerCellDesign*>(settings.design.get()) != nullptr;
+  const auto figures = sweep::run_figure_script(per_cell ? "probability_maps.py" : "outcome_maps.py", figure_args);
   if (!figures.made()) std::fprintf(stderr, "dualcap sweep: %s\n", figures.message.c_str());
   return figures.status == sweep::FigureRun::Status::failed ? 1 : 0;
 }

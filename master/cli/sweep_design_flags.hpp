@@ -23,6 +23,8 @@ inline constexpr Flag kGridFlag{"--grid", "FILE", Arity::One,
 inline constexpr Flag kSweepSetFlag{"--set", "NAME=VALUE", Arity::Repeated,
                                     "change a parameter of every run (names: --list-parameters)"};
 inline constexpr Flag kMonteCarloFlag{"--monte-carlo", "N", Arity::One, "N runs drawn from the distributions of --dist instead of a grid"};
+inline constexpr Flag kPerCellFlag{"--per-cell", "N", Arity::One,
+                                   "run each grid cell N times with the draws of --dist on top (probability maps)"};
 inline constexpr Flag kSeedFlag{"--seed", "S", Arity::One, "Monte Carlo seed (default 1)"};
 inline constexpr Flag kDistFlag{"--dist", "FILE", Arity::One,
                                 "distributions, one 'name = uniform a b | normal mu sigma | lognormal mu sigma' per line"};
@@ -54,14 +56,23 @@ inline std::optional<std::uint64_t> whole_number(const Arguments& args, std::str
 // Fills the design, the base spec, the --set texts and the engine of `settings`.
 inline void read_sweep_design(const Arguments& args, sweep::SweepSettings& settings) {
   const auto runs = whole_number(args, "--monte-carlo", 1);
-  if (runs) {
+  const auto per_cell = whole_number(args, "--per-cell", 1);
+  if (runs && per_cell) throw UsageError("--monte-carlo and --per-cell exclude each other");
+  if (per_cell) {
+    const auto dist = args.value("--dist");
+    if (!dist) throw UsageError("--per-cell needs --dist FILE");
+    const auto grid_file = args.value("--grid");
+    settings.design = std::make_shared<sweep::PerCellDesign>(
+        sweep::GridDesign(grid_file ? sweep::read_grid_file(*grid_file) : sweep::paper_grid()),
+        sweep::read_distribution_file(*dist), *per_cell, whole_number(args, "--seed").value_or(1));
+  } else if (runs) {
     if (args.has("--grid")) throw UsageError("--grid and --monte-carlo exclude each other");
     const auto dist = args.value("--dist");
     if (!dist) throw UsageError("--monte-carlo needs --dist FILE");
     settings.design = std::make_shared<sweep::MonteCarloDesign>(sweep::read_distribution_file(*dist), *runs,
                                                                 whole_number(args, "--seed").value_or(1));
   } else {
-    if (args.has("--dist") || args.has("--seed")) throw UsageError("--dist and --seed go with --monte-carlo N");
+    if (args.has("--dist") || args.has("--seed")) throw UsageError("--dist and --seed go with --monte-carlo N or --per-cell N");
     const auto grid_file = args.value("--grid");
     settings.design = std::make_shared<sweep::GridDesign>(grid_file ? sweep::read_grid_file(*grid_file) : sweep::paper_grid());
   }
@@ -84,7 +95,7 @@ inline void read_sweep_design(const Arguments& args, sweep::SweepSettings& setti
 // The flags of read_sweep_design() as given, to hand to a child.
 inline std::vector<std::string> sweep_design_words(const Arguments& args) {
   std::vector<std::string> words;
-  for (const char* flag : {"--grid", "--monte-carlo", "--seed", "--dist", "--engine", "--system"}) {
+  for (const char* flag : {"--grid", "--monte-carlo", "--per-cell", "--seed", "--dist", "--engine", "--system"}) {
     if (const auto value = args.value(flag)) {
       words.emplace_back(flag);
       words.push_back(*value);

@@ -31,7 +31,7 @@ constexpr std::size_t kStringCapacity = 64;  // strings longer than this allocat
 }  // namespace
 
 SystemSimulation::SystemSimulation(const System& system, SystemSetup setup)
-    : system_(&system), algorithm_(setup.algorithm), order_(system.order().gauss_seidel) {
+    : system_(&system), algorithm_(setup.algorithm), order_(system.order().gauss_seidel), tolerance_(setup.tolerance) {
   const auto components = system.components();
   units_.reserve(components.size());
   for (const auto& c : components) {
@@ -292,7 +292,7 @@ void SystemSimulation::get_one(std::size_t component, std::size_t variable, Slot
 
 void SystemSimulation::initialize(double start, double stop) {
   for (auto& unit : units_) {
-    unit.instance.setup_experiment(start, stop, unit.instance.model().default_experiment.tolerance);
+    unit.instance.setup_experiment(start, stop, tolerance_ ? tolerance_ : unit.instance.model().default_experiment.tolerance);
     apply_start_values(unit.instance, unit.start_values, StartPhase::Instantiated);
   }
   for (auto& unit : units_) unit.instance.enter_initialization_mode();

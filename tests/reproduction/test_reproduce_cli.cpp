@@ -59,7 +59,7 @@ TEST(ReproduceCommand, SweepsCasesAndAReportThatMatchesTheTables) {
   ScratchDir dir("reproduce-cli");
   support::write_text(dir / "cases.grid", kCaseGrid);
   const auto r = run_dualcap({"reproduce", "--grid", "cases.grid", "--variants", "target_dx_p10mm", "--engine", "direct",
-                              "--no-figures", "--progress", "none", "--jobs", "2", "--out", "out"},
+                              "--draws", "2", "--no-figures", "--progress", "none", "--jobs", "2", "--out", "out"},
                              dir.path());
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   const auto out = dir / "out";
@@ -88,12 +88,17 @@ TEST(ReproduceCommand, SweepsCasesAndAReportThatMatchesTheTables) {
   EXPECT_EQ(table2.findings[2].verdict, Verdict::reproduced) << table2.findings[2].ours;
   EXPECT_EQ(table2.findings[3].key, "repeated impacts");
   EXPECT_EQ(table2.findings[3].verdict, Verdict::reproduced) << table2.findings[3].ours;
-  EXPECT_NE(report.find("## What differs from the paper"), std::string::npos);
+  EXPECT_NE(report.find("## The default reading: capture as a held grasp"), std::string::npos);
+  EXPECT_NE(report.find("## The score: every reading against the paper's statements"), std::string::npos);
+  EXPECT_NE(report.find("## What the readings show"), std::string::npos);
+  // The probability maps of the default reading: every cell of the grid, 2 draws each.
+  EXPECT_NE(report.find("## Probability maps (the default reading)"), std::string::npos);
+  EXPECT_EQ(support::lines_of(support::read_text(out / "probability" / "sweep.csv")).size(), 1u + 27u * 2u);
   EXPECT_NE(report.find("### `target_dx_p10mm`"), std::string::npos);
 
   // --report-only rewrites the report from the tables alone (no run, so no run times in it).
   std::filesystem::remove(out / "REPRODUCTION.md");
-  const auto again = run_dualcap({"reproduce", "--grid", "cases.grid", "--variants", "target_dx_p10mm", "--report-only",
+  const auto again = run_dualcap({"reproduce", "--grid", "cases.grid", "--variants", "target_dx_p10mm", "--report-only", "--draws", "2",
                                   "--engine", "direct", "--out", "out"},
                                  dir.path());
   ASSERT_EQ(again.exit_code, 0) << again.err;

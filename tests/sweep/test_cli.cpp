@@ -149,3 +149,45 @@ TEST(SweepCommand, RefusesBadOptions) {
   EXPECT_NE(r.err.find("bad.grid:2: unknown parameter \"friction\""), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "sweep"));
 }
+
+// Probability maps end to end: 2 x 2 cells x 4 draws of the start's uncertainty, resumable,
+// with per-cell probabilities that sum to one and the maps drawn.
+TEST(SweepCommand, PerCellDrawsGiveProbabilityMaps) {
+  ScratchDir dir("sweep-per-cell");
+  support::write_text(dir / "cells.grid",
+                      "controller.control.tracking_angle = 65, 80\ncontroller.control.speed_ratio = 1, 7\nV_h = 0.25\n");
+  support::write_text(dir / "start.dist",
+                      "plant.init.target.dx = uniform -0.001 0.001\nplant.init.target.dy = uniform -0.001 0.001\n"
+                      "plant.init.target.omega = uniform 2.85 3.15\n");
+  const std::vector<std::string> sweep{"sweep", "--grid", "cells.grid", "--per-cell", "4", "--dist", "start.dist",
+                                       "--seed", "3", "--set", "run.end_time=2", "--engine", "direct", "--jobs", "2",
+                                       "--progress", "none", "--out", "p"};
+  const auto r = run_dualcap(sweep, dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("sweep: 16 of 16 runs"), std::string::npos) << r.out;
+  EXPECT_TRUE(starts_with_bytes(dir / "p/probability_maps.png", kPng)) << r.out << r.err;
+  const auto rows = support::lines_of(support::read_text(dir / "p/probabilities.csv"));
+  ASSERT_EQ(rows.size(), 5u);  // header + 4 cells
+  EXPECT_EQ(rows[0], "controller.control.tracking_angle,controller.control.speed_ratio,V_h,draws,p_capture,"
+                     "p_base_collision,p_escape,failed");
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const auto f = support::csv_fields(rows[i]);
+    ASSERT_EQ(f.size(), 8u);
+    EXPECT_EQ(f[3], "4");
+    EXPECT_NEAR(std::stod(f[4]) + std::stod(f[5]) + std::stod(f[6]), 1.0, 1e-3) << rows[i];
+  }
+  // The sweep's design is recorded: --resume continues it, another seed is another sweep.
+  std::vector<std::string> resume = sweep;
+  resume.emplace_back("--resume");
+  const auto again = run_dualcap(resume, dir.path());
+  EXPECT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NE(again.out.find("16 already done"), std::string::npos) << again.out;
+  std::vector<std::string> other = resume;
+  other[8] = "4";  // --seed 4
+  EXPECT_NE(run_dualcap(other, dir.path()).exit_code, 0);
+  // Without --dist, and with --monte-carlo as well: refused.
+  EXPECT_EQ(run_dualcap({"sweep", "--per-cell", "4", "--out", "q"}, dir.path()).exit_code, 2);
+  EXPECT_EQ(run_dualcap({"sweep", "--per-cell", "4", "--monte-carlo", "3", "--dist", "start.dist", "--out", "q"}, dir.path())
+                .exit_code,
+            2);
+}

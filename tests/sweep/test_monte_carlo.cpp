@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -106,4 +107,52 @@ TEST(MonteCarlo, DistributionFilesRefuseWhatCannotBeDrawn) {
   EXPECT_EQ(error_of("target.mas = uniform 1 2\n").substr(0, 34), "d.txt:1: unknown parameter \"target");
   EXPECT_EQ(error_of("# empty\n"), "d.txt: no NAME = KIND A B line");
   EXPECT_THROW(MonteCarloDesign(parse_distributions(kFile, "d"), 0, 1), std::invalid_argument);
+}
+
+// ---- Per-cell draws (probability maps)
+
+namespace {
+GridDesign two_by_two() {
+  return GridDesign(parse_grid("controller.control.tracking_angle = 65, 80\ncontroller.control.speed_ratio = 1, 7\n", "g"));
+}
+std::vector<Distribution> start_uncertainty() {
+  return parse_distributions("plant.init.target.dx = uniform -0.001 0.001\nplant.init.target.omega = uniform 2.85 3.15\n",
+                             "d");
+}
+}  // namespace
+
+TEST(PerCell, EachCellRunsNTimesWithItsOwnDrawsOnTop) {
+  const PerCellDesign design(two_by_two(), start_uncertainty(), 4, 11);
+  ASSERT_EQ(design.size(), 16u);
+  ASSERT_EQ(design.parameters().size(), 4u);
+  EXPECT_EQ(design.parameters()[0]->name, "controller.control.tracking_angle");
+  EXPECT_EQ(design.parameters()[3]->name, "plant.init.target.omega");
+  const GridDesign grid = two_by_two();
+  std::vector<double> v(4), cell(2);
+  std::set<double> draws;
+  for (std::size_t id = 0; id < design.size(); ++id) {
+    design.values(id, v);
+    grid.values(id / 4, cell);
+    EXPECT_EQ(v[0], cell[0]) << id;  // run id = cell * N + draw
+    EXPECT_EQ(v[1], cell[1]) << id;
+    EXPECT_GE(v[2], -0.001);
+    EXPECT_LT(v[2], 0.001);
+    EXPECT_GE(v[3], 2.85);
+    EXPECT_LT(v[3], 3.15);
+    draws.insert(v[3]);
+  }
+  EXPECT_EQ(draws.size(), 16u) << "every run draws its own start";
+  // Reproducible by seed, run by run.
+  const PerCellDesign again(two_by_two(), start_uncertainty(), 4, 11);
+  std::vector<double> w(4);
+  again.values(13, w);
+  design.values(13, v);
+  EXPECT_EQ(v, w);
+  EXPECT_NE(design.description(), PerCellDesign(two_by_two(), start_uncertainty(), 4, 12).description());
+}
+
+TEST(PerCell, ADrawnParameterMayNotBeAnAxisAndNeedsDraws) {
+  EXPECT_THROW(PerCellDesign(two_by_two(), parse_distributions("controller.control.speed_ratio = uniform 1 2\n", "d"), 4, 1),
+               std::invalid_argument);
+  EXPECT_THROW(PerCellDesign(two_by_two(), start_uncertainty(), 0, 1), std::invalid_argument);
 }

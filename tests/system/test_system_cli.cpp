@@ -168,3 +168,41 @@ TEST_F(SystemCli, InfoLevelTellsTheSteppingOrder) {
 
 }  // namespace
 }  // namespace dualcap::master::testing
+
+namespace dualcap::master::testing {
+namespace {
+
+// --tolerance reaches fmi2SetupExperiment (toleranceDefined) of a single FMU and of every unit of
+// a system: the plant FMU then integrates to it instead of its DefaultExperiment's 1e-8.
+TEST_F(SystemCli, ToleranceIsHandedToSetupExperiment) {
+  if (!std::filesystem::is_regular_file(CAPTURE_SSP)) GTEST_SKIP() << CAPTURE_SSP << " is not built yet";
+  const std::string plant_fmu = (std::filesystem::path(CAPTURE_SSP).parent_path() / "fmus" / "DualArmPlant.fmu").string();
+  // The plant alone is driven by constant torques and a tip force (free drift is integrated to
+  // round-off at any tolerance); the system runs Case 3 through its first impact (0.18 s).
+  const auto run = [&](const std::string& file, const std::string& variable, const char* tolerance) {
+    std::vector<std::string> words{"simulate", file, "--stop", "0.3", "--step", "0.001", "--variables", variable};
+    if (file == plant_fmu) words.insert(words.end(), {"--set", "arm1.tau[2]=0.3", "--set", "tip1.fx=2"});
+    if (tolerance != nullptr) {
+      words.emplace_back("--tolerance");
+      words.emplace_back(tolerance);
+    }
+    const auto r = dualcap(words);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return r.out;
+  };
+  for (const auto& [file, variable] : {std::pair{plant_fmu, std::string("arm1.q[2]")},
+                                       std::pair{std::string(CAPTURE_SSP), std::string("plant.arm1.q[2]")}}) {
+    const std::string loose = run(file, variable, "1e-1"), tight = run(file, variable, "1e-11");
+    EXPECT_TRUE(loose != tight) << file << ": the tolerance changes nothing";
+    EXPECT_TRUE(tight == run(file, variable, "1e-11")) << file;
+    EXPECT_TRUE(run(file, variable, nullptr) == run(file, variable, "1e-8")) << file << ": not the DefaultExperiment's";
+  }
+  for (const char* bad : {"0", "-1e-6", "inf", "x"}) {
+    const auto r = dualcap({"simulate", plant_fmu, "--tolerance", bad});
+    EXPECT_EQ(r.exit_code, 2) << bad;
+    EXPECT_NE(r.err.find("--tolerance"), std::string::npos) << r.err;
+  }
+}
+
+}  // namespace
+}  // namespace dualcap::master::testing

@@ -1,5 +1,8 @@
 #include "dualcap/reproduction/report.hpp"
 
+#include <array>
+#include <map>
+
 #include "format.hpp"
 
 namespace dualcap::reproduction {
@@ -103,60 +106,100 @@ std::string count_of(const std::vector<VariantResult>& results, const std::strin
   return r == nullptr ? std::string("(not run)") : std::to_string(r->tallies.total.*field) + " in `" + name + "`";
 }
 
+// Why the default reading is the default: written before the score, and not changed by it.
+void default_reading(std::string& out) {
+  out += "## The default reading: capture as a held grasp\n\n";
+  out +=
+      "The paper calls capture a \"final capture state\" (Sec. 4.2, step 5) after which \"the base of the robot and "
+      "the target rotational motion converges at a constant velocity\" (Sec. 6.1.3): the target is held and moves "
+      "with the robot. A touch of both hands in one communication step is not that: two compliant hands that meet "
+      "a disc at once let it bounce off both. So the default reading (docs/MODEL.md §5.4) is:\n\n"
+      "- when both hands touch, the controller closes them on the target: each hand moves towards the target's "
+      "centre at `controller.capture.squeeze_speed` (20 mm/s) relative to the target. Against the target the "
+      "velocity servo turns that into a steady squeeze force, and the squeeze's Coulomb friction brakes the spin;\n"
+      "- the capture is confirmed when both contacts have lasted without a break for `controller.capture.hold_time` "
+      "(0.25 s: longer than any single impact, which against an effective mass up to the target's 3.55 kg lasts at "
+      "most pi sqrt(m/k) = 0.197 s at k = 900 N/m) and the target moves with the base: its velocity relative to the "
+      "base frame below 10 mm/s and its spin relative to the base's below 0.1 rad/s;\n"
+      "- a contact that opens first ends the grasp and the repeated impacts go on; when both open in one step, the "
+      "arm the target moves towards tracks it.\n\n"
+      "The controller and the outcome rules confirm the grasp with the same function on the same signals. Tables 1 "
+      "and 2 stay as printed; no parameter was tuned to a statement. The earlier reading (both hands in contact in "
+      "one step) is the variant `one_step_rule`; the rows below it vary the grasp's own parameters around their "
+      "derived values, then the causes the earlier reading needed.\n\n";
+}
+
 // What the comparison shows about our model, with the numbers of these sweeps.
 void discussion(std::string& out, const std::vector<VariantResult>& results) {
   const VariantResult& base = results.front();
   const Tally& t = base.tallies.total;
-  out += "## What differs from the paper, and what the variants test\n\n";
+  out += "## What the readings show\n\n";
   out += format(
-      "1. **The symmetric start.** With Table 2 as printed the robot is mirror-symmetric and the target sits midway "
-      "between the hands, so both hands reach it in the same communication step, and docs/MODEL.md §5's rule (both "
-      "hands in contact in one step) declares a capture at the first contact: %d of the %d captures of `%s`. The "
-      "paper's alternating impacts need a one-sided first contact, and its text does not say what made it "
-      "one-sided. We keep Table 2 as the default (no default is tuned) and test candidates. Table 1's literal "
-      "arm-2 link 3 puts hand 2 only 0.8 mm further away, so it arrives milliseconds after hand 1 (captures at "
-      "the first contact: %s). Offsets of the target along x make the first contact one-sided (captures at the "
-      "first contact: %s, %s, %s) and give repeated, alternating impacts; the trends of the paper that these "
-      "sweeps then show are in the summary table.\n",
-      t.first_contact_captures, t.capture, base.variant.name.c_str(),
-      count_of(results, "link3_literal", &Tally::first_contact_captures).c_str(),
-      count_of(results, "target_dx_p2mm", &Tally::first_contact_captures).c_str(),
-      count_of(results, "target_dx_p5mm", &Tally::first_contact_captures).c_str(),
-      count_of(results, "target_dx_p10mm", &Tally::first_contact_captures).c_str());
+      "1. **The symmetric start.** Under the default reading %d of the %d runs of `%s` are captures, %d of them at the "
+      "first contact of each hand; the earlier reading captures %s at the first contact, because both hands reach "
+      "the mirror-symmetric target in the same step.\n",
+      t.capture, t.runs(), base.variant.name.c_str(), t.first_contact_captures,
+      count_of(results, "one_step_rule", &Tally::first_contact_captures).c_str());
   out += format(
-      "2. **Base collisions.** Sec. 6.1.2 explains the red cells by a hand hitting above the target's centre, "
-      "which pushes the target towards the base. With the target on the hands' line no hit is above its centre "
-      "and base collisions are rare (%s); starting it 10 mm towards the base (`target_dy_m10mm`) gives %s, and "
-      "the base-collision trends in the summary table.\n",
-      count_of(results, "target_dx_p10mm", &Tally::base_collision).c_str(),
+      "2. **How the others end (orange).** In `%s`: %d escapes, %d by the end time, %d with an arm singular, %d "
+      "with the tracking arm unable to reach its confluence point, %d with the target out of reach (%.2f m from the "
+      "base); red: %d base collisions.\n",
+      base.variant.name.c_str(), t.escape, t.escapes_by_end_time, t.escapes_singular, t.escapes_cannot_reach,
+      t.escapes_out_of_reach, scenario::OutcomeRules{}.reach_limit, t.base_collision);
+  out += format(
+      "3. **The grasp's own parameters.** Captures with a hold time of 0.2 s / 0.3 s: %s / %s; with a squeeze of "
+      "10 / 40 mm/s: %s / %s (the column \"same outcome as\" counts the runs they leave unchanged).\n",
+      count_of(results, "hold_0.2s", &Tally::capture).c_str(), count_of(results, "hold_0.3s", &Tally::capture).c_str(),
+      count_of(results, "squeeze_10mm_s", &Tally::capture).c_str(),
+      count_of(results, "squeeze_40mm_s", &Tally::capture).c_str());
+  out += format(
+      "4. **Base collisions** need a hand hitting above the target's centre (Sec. 6.1.2): %s, and %s with the target "
+      "started 10 mm towards the base.\n",
+      count_of(results, base.variant.name, &Tally::base_collision).c_str(),
       count_of(results, "target_dy_m10mm", &Tally::base_collision).c_str());
-  out += format(
-      "3. **A target brought to rest.** Eq. (19) scales the tracking hand's speed with |v_t|, and with "
-      "|Q - p_h| / |Q - x_p|: when an impact leaves the target nearly at rest the tracking hand slows as it closes "
-      "in and nothing is decided until the end time (escapes by the end time: %s). Letting the hand head for a "
-      "target slower than 5 mm/s at 0.05 m/s (`rest_speed`) leaves %s. Aiming the hand to arrive touching "
-      "(`confluence_offset_rs`) makes this the rule: %s, the tracking hand approaching a nearly resting target "
-      "without reaching it.\n",
-      count_of(results, "target_dx_p10mm", &Tally::escapes_by_end_time).c_str(),
-      count_of(results, "rest_speed", &Tally::escapes_by_end_time).c_str(),
-      count_of(results, "confluence_offset_rs", &Tally::escapes_by_end_time).c_str());
   out +=
-      "4. **Modelling choices of docs/MODEL.md** — the clamped normal force (`unclamped_normal`), link 3's centre of "
-      "mass (`link3_com_tip`), the table's target inertia (`disc_inertia`) — and the communication step "
-      "(`step_0.5ms`) are each varied on the +10 mm start; the column \"same outcome as\" counts the runs whose "
-      "outcome they leave unchanged. The target's inertia changes only its spin: with Coulomb friction whose slip "
-      "keeps its direction, the contact forces do not depend on it.\n";
-  int out_of_reach = 0, runs = 0;
-  for (const VariantResult& r : results) {
-    out_of_reach += r.tallies.total.escapes_out_of_reach;
-    runs += r.tallies.total.runs();
+      "5. **Repeated impacts are sensitive.** A cell's outcome can change with a millimetre of the start: the "
+      "probability maps below give each cell's outcomes under small uncertainties of the start.\n\n";
+}
+
+// Each cell's outcomes as probabilities, summarised per V_h; the maps are the figure.
+void probability_section(std::string& out, const ProbabilityMaps& p) {
+  struct Cell {
+    int runs = 0, capture = 0, base = 0, escape = 0;
+  };
+  std::map<std::array<double, 3>, Cell> cells;
+  for (const RunResult& r : p.results.runs) {
+    Cell& c = cells[{r.approach_speed, r.tracking_angle_deg, r.speed_ratio}];
+    ++c.runs;
+    if (r.failed) continue;
+    c.capture += r.outcome == scenario::Outcome::capture;
+    c.base += r.outcome == scenario::Outcome::base_collision;
+    c.escape += r.outcome == scenario::Outcome::escape;
   }
-  out += format(
-      "5. **The tracking angle.** The paper finds the most captures at theta_h = 65° and fewer above it, because "
-      "with rarer impacts the target leaves the arms' working range (Sec. 6.2). The per-theta_h tables below give "
-      "our counts. In all %zu sweeps together the target left the reach (%.2f m from the base) in %d of %d runs%s\n\n",
-      results.size(), scenario::OutcomeRules{}.reach_limit, out_of_reach, runs,
-      20 * out_of_reach < runs ? ": the mechanism of the paper's decline above 65° hardly acts in our model." : ".");
+  out += "## Probability maps (the default reading)\n\n";
+  out += format("Each cell of the grid run %zu times with the start drawn from %s (`%s/sweep.csv`, %zu runs, %.0f s). "
+                "Per-cell probabilities: `%s/probabilities.csv`; maps with a colour scale: `%s/probability_maps.png`.\n\n",
+                p.per_cell, p.draws.c_str(), p.directory.c_str(), p.results.runs.size(), p.wall_seconds,
+                p.directory.c_str(), p.directory.c_str());
+  out += "| V_h (m/s) | cells | mean P(capture) | mean P(base) | mean P(escape) | cells with P(capture) = 1 | cells with "
+         "0 < P(capture) < 1 | cells whose draws disagree |\n|---|---|---|---|---|---|---|---|\n";
+  std::map<double, std::array<double, 7>> by_speed;  // cells, sums of P, certain, uncertain, mixed
+  for (const auto& [key, c] : cells) {
+    auto& row = by_speed[key[0]];
+    const double n = c.runs;
+    row[0] += 1;
+    row[1] += c.capture / n;
+    row[2] += c.base / n;
+    row[3] += c.escape / n;
+    row[4] += c.capture == c.runs;
+    row[5] += c.capture > 0 && c.capture < c.runs;
+    row[6] += c.capture != c.runs && c.base != c.runs && c.escape != c.runs;
+  }
+  for (const auto& [speed, row] : by_speed) {
+    out += format("| %g | %.0f | %.3f | %.3f | %.3f | %.0f | %.0f | %.0f |\n", speed, row[0], row[1] / row[0],
+                  row[2] / row[0], row[3] / row[0], row[4], row[5], row[6]);
+  }
+  out += "\n";
 }
 
 }  // namespace
@@ -173,15 +216,17 @@ std::string reproduction_report(const ReportContext& context, const std::vector<
   out += "Generated by `dualcap reproduce` (" + context.generated + ", engine `" + context.engine + "`" +
          (context.jobs > 0 ? format(", %u jobs", context.jobs) : std::string()) + ") over " + context.grid +
          ". Paths are relative to the output directory. Outcome rules: README \"Outcome rules\" (docs/MODEL.md §5): green capture, red base collision, orange "
-         "escape (an arm singular, the target out of reach, or nothing decided by the end time). Verdicts: ✓ "
+         "escape (an arm singular or unable to reach its confluence point, the target out of reach, or nothing decided by the end time). Verdicts: ✓ "
          "reproduced, ~ partly, ✗ not reproduced, – not evaluated; the rule behind each verdict is written beside "
          "its statement in `master/reproduction/src/statements.cpp`.\n\n";
   if (results.empty()) return out + "No sweep was run.\n";
-  out += "## Summary\n\n";
+  default_reading(out);
+  out += "## The score: every reading against the paper's statements\n\n";
   summary_table(out, results);
   out += "\n";
   discussion(out, results);
-  out += "## Table 2 as printed\n\n";
+  if (context.probability) probability_section(out, *context.probability);
+  out += "## The default reading\n\n";
   variant_section(out, results.front(), "###");
   if (results.size() > 1) {
     out += "## Variants: the plausible causes\n\n";

@@ -13,7 +13,17 @@ constexpr const char* kReference = "target_dx_p10mm";
 
 std::vector<Variant> make_variants() {
   return {
-      {"table2", "Table 2 as printed: the target midway between the hands, both 0.0452 m away", {}, true, ""},
+      {"table2", "the default reading: Tables 1 and 2 as printed, capture as a held grasp (docs/MODEL.md §5.4)", {}, true, ""},
+      {"one_step_rule",
+       "the earlier reading of capture: both hands in contact in one communication step (controller.capture.rule = 0)",
+       {"controller.capture.rule=0"}, true, "table2"},
+      {"hold_0.2s", "the grasp confirmed after 0.2 s of both contacts (default 0.25 s; one impact lasts at most 0.197 s)",
+       {"controller.capture.hold_time=0.2"}, false, "table2"},
+      {"hold_0.3s", "the grasp confirmed after 0.3 s of both contacts", {"controller.capture.hold_time=0.3"}, false, "table2"},
+      {"squeeze_10mm_s", "the hands close in on the target at 10 mm/s (default 20 mm/s)",
+       {"controller.capture.squeeze_speed=0.01"}, false, "table2"},
+      {"squeeze_40mm_s", "the hands close in on the target at 40 mm/s", {"controller.capture.squeeze_speed=0.04"}, false,
+       "table2"},
       {"link3_literal",
        "Table 1's arm-2 link 3 as printed (0.06109 m, docs/MODEL.md §1.4): hand 2 starts 0.8 mm further away",
        {"plant.arm2.link3.length=0.06109"}, false, "table2"},

@@ -1,5 +1,7 @@
 #include "dualcap/sweep/monte_carlo.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -125,6 +127,35 @@ std::string MonteCarloDesign::description() const {
     text += "; " + d.parameter->name + " = " + kind_name(d.kind) + " " + text::number(d.a) + " " + text::number(d.b);
   }
   return text;
+}
+
+PerCellDesign::PerCellDesign(GridDesign grid, std::vector<Distribution> distributions, std::size_t per_cell,
+                             std::uint64_t seed)
+    : grid_(std::move(grid)),
+      draws_(distributions, grid_.size() * std::max<std::size_t>(per_cell, 1), seed),
+      per_cell_(per_cell) {
+  if (per_cell_ == 0) throw std::invalid_argument("--per-cell: the number of draws per cell must be > 0");
+  parameters_.assign(grid_.parameters().begin(), grid_.parameters().end());
+  for (const Distribution& d : distributions) {
+    for (const Parameter* varied : grid_.parameters()) {
+      if (varied == d.parameter) {
+        throw std::invalid_argument(std::to_string(d.line) + ": " + d.parameter->name +
+                                    " is an axis of the grid: it cannot also be drawn");
+      }
+    }
+    parameters_.push_back(d.parameter);
+  }
+}
+
+void PerCellDesign::values(std::size_t id, std::span<double> out) const {
+  if (id >= size()) throw std::out_of_range("run id " + std::to_string(id) + " of " + std::to_string(size()) + " runs");
+  const std::size_t axes = grid_.parameters().size();
+  grid_.values(id / per_cell_, out.first(axes));
+  draws_.values(id, out.subspan(axes));
+}
+
+std::string PerCellDesign::description() const {
+  return "per-cell; draws = " + std::to_string(per_cell_) + "; " + grid_.description() + "; " + draws_.description();
 }
 
 }  // namespace dualcap::sweep

@@ -45,6 +45,8 @@ struct SystemSetup {
   // every component (in component order, then model order).
   std::vector<std::string> recorded;
   std::optional<StepRefinement> refinement;
+  // Relative tolerance for every unit's fmi2SetupExperiment; nothing: each unit's DefaultExperiment's.
+  std::optional<double> tolerance;
   InstanceOptions instance_options;
 };
 
@@ -136,6 +138,7 @@ class SystemSimulation final : public Simulation {
   // Refinement.
   std::vector<std::size_t> refine_slots_;  // into booleans_
   double refine_step_ = 0.0;
+  std::optional<double> tolerance_;  // for fmi2SetupExperiment (SystemSetup::tolerance)
   std::int64_t refined_steps_ = 0;
   std::int64_t sub_steps_ = 0;
 };

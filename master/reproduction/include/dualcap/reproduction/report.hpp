@@ -2,6 +2,7 @@
 // and for each variant, with the outcome counts per V_h and per theta_h.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,11 +21,21 @@ struct VariantResult {
 
 [[nodiscard]] VariantResult evaluate(Variant variant, SweepResults results, double wall_seconds);
 
+// The per-cell sweep of the default reading (dualcap reproduce's probability maps).
+struct ProbabilityMaps {
+  SweepResults results;      // every draw of every cell
+  std::size_t per_cell = 0;  // draws per cell
+  std::string draws;         // the distributions, in words
+  std::string directory;     // relative to the report: sweep.csv, probabilities.csv, probability_maps.png
+  double wall_seconds = 0.0;
+};
+
 struct ReportContext {
   std::string engine;     // as the sweeps ran ("fmu", "direct")
   std::string generated;  // when, UTC
   std::string grid;       // the swept grid, in words
   unsigned jobs = 0;
+  std::optional<ProbabilityMaps> probability;
 };
 
 // The first result is the baseline (Table 2 as printed).

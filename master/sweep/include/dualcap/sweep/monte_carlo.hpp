@@ -61,4 +61,24 @@ class MonteCarloDesign final : public Design {
   std::uint64_t seed_ = 0;
 };
 
+// Every cell of a grid, each run N times with the distributions' draws on top (the probability
+// of each outcome per cell under small uncertainties of the start). Run id = cell * N + draw:
+// the cell's values from the grid, then the draws, from the same per-id stream as
+// MonteCarloDesign. A distribution may not name a parameter the grid varies.
+class PerCellDesign final : public Design {
+ public:
+  PerCellDesign(GridDesign grid, std::vector<Distribution> distributions, std::size_t per_cell, std::uint64_t seed);
+  [[nodiscard]] std::span<const Parameter* const> parameters() const noexcept override { return parameters_; }
+  [[nodiscard]] std::size_t size() const noexcept override { return grid_.size() * per_cell_; }
+  void values(std::size_t id, std::span<double> out) const override;
+  [[nodiscard]] std::string description() const override;
+  [[nodiscard]] std::size_t per_cell() const noexcept { return per_cell_; }
+
+ private:
+  GridDesign grid_;
+  MonteCarloDesign draws_;
+  std::vector<const Parameter*> parameters_;
+  std::size_t per_cell_ = 0;
+};
+
 }  // namespace dualcap::sweep
