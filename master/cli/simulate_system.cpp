@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <memory>
+#include <variant>
 
 #include "dualcap/master/algorithm/simulation.hpp"
 #include "dualcap/master/algorithm/step_checks.hpp"
@@ -82,6 +84,48 @@ std::optional<double> tolerance_flag(const Arguments& args) {
   return tolerance;
 }
 
+// A physical parameter that several units declare under one name (the robot's geometry in the
+// capture system's plant and controller, the base size in its contact unit) must have one value:
+// a --set or a parameter set that changes one copy only is warned about (the run still goes:
+// a system may mean it), naming every copy and its value.
+void warn_disagreeing_copies(const System& system, const SystemSetup& setup, std::string_view command) {
+  struct Copy {
+    std::string component;
+    double value;
+  };
+  std::map<std::pair<std::string, std::string>, std::vector<Copy>> copies;  // (name, unit) -> copies
+  const auto components = system.components();
+  for (std::size_t c = 0; c < components.size(); ++c) {
+    const auto& variables = components[c].model().variables;
+    for (std::size_t v = 0; v < variables.size(); ++v) {
+      const auto& variable = variables[v];
+      if (variable.causality != model::Causality::Parameter || variable.type != model::VariableType::Real) continue;
+      std::optional<model::Value> value = variable.start;
+      for (const auto& bound : components[c].start_values) {
+        if (bound.variable == v) value = bound.value;
+      }
+      for (const auto& set : setup.start_values) {
+        if (set.port == Port{c, v}) value = set.value;
+      }
+      if (!value || !std::holds_alternative<double>(*value)) continue;
+      copies[{variable.name, variable.unit}].push_back({components[c].name, std::get<double>(*value)});
+    }
+  }
+  for (const auto& [key, list] : copies) {
+    if (list.size() < 2) continue;
+    bool agree = true;
+    for (const Copy& copy : list) agree = agree && copy.value == list.front().value;
+    if (agree) continue;
+    std::string values;
+    for (const Copy& copy : list) {
+      values += (values.empty() ? "" : ", ") + copy.component + "." + key.first + " = " + model::to_text(copy.value);
+    }
+    std::fprintf(stderr, "dualcap %.*s: warning: the copies of %s disagree (%s): units that declare one parameter "
+                 "under one name mean one quantity; set every copy\n",
+                 static_cast<int>(command.size()), command.data(), key.first.c_str(), values.c_str());
+  }
+}
+
 int simulate_system(const Arguments& args, const std::string& file, LoadOptions options) {
   // Numbers are checked before anything is unpacked: a typo costs nothing.
   for (const auto* flag : {"--start", "--stop", "--step", "--output-interval", "--refine-step"}) (void)args.number(flag);
@@ -121,6 +165,7 @@ int simulate_system(const Arguments& args, const std::string& file, LoadOptions 
   }
   setup.tolerance = tolerance_flag(args);
   for (const auto& assignment : args.values("--set")) setup.start_values.push_back(parse_system_start_value(system, assignment));
+  warn_disagreeing_copies(system, setup, "simulate");
   const auto recorded = args.values("--variables");
   setup.recorded.assign(recorded.begin(), recorded.end());
   const RunSettings settings = system_run_settings(system, args);

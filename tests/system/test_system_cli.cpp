@@ -204,5 +204,26 @@ TEST_F(SystemCli, ToleranceIsHandedToSetupExperiment) {
   }
 }
 
+// A physical parameter declared by two units under one name: a --set of one copy is warned about,
+// naming every copy; the defaults agree and say nothing.
+TEST_F(SystemCli, CopiesOfOneParameterThatDisagreeAreWarnedAbout) {
+  if (!std::filesystem::is_regular_file(CAPTURE_SSP)) GTEST_SKIP() << CAPTURE_SSP << " is not built yet";
+  const std::vector<std::string> base{"simulate", CAPTURE_SSP, "--stop", "0.01", "--variables", "plant.base.x"};
+  const auto quiet = dualcap(base);
+  EXPECT_EQ(quiet.exit_code, 0) << quiet.err;
+  EXPECT_EQ(quiet.err.find("disagree"), std::string::npos) << quiet.err;
+  std::vector<std::string> one_copy = base;
+  one_copy.insert(one_copy.end(), {"--set", "plant.arm1.link3.length=0.07"});
+  const auto warned = dualcap(one_copy);
+  EXPECT_EQ(warned.exit_code, 0) << warned.err;
+  EXPECT_NE(warned.err.find("warning: the copies of arm1.link3.length disagree (plant.arm1.link3.length = 0.07, "
+                            "controller.arm1.link3.length = 0.0619)"),
+            std::string::npos)
+      << warned.err;
+  std::vector<std::string> both = one_copy;
+  both.insert(both.end(), {"--set", "controller.arm1.link3.length=0.07"});
+  EXPECT_EQ(dualcap(both).err.find("disagree"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace dualcap::master::testing
