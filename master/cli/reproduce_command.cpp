@@ -89,11 +89,18 @@ struct Plan {
   sweep::ProgressMode progress = sweep::ProgressMode::automatic;
 };
 
-// The start's uncertainty of the probability maps (master/sweep/examples/start_uncertainty.dist).
-constexpr const char* kStartUncertainty =
-    "plant.init.target.dx = uniform -0.001 0.001\n"
-    "plant.init.target.dy = uniform -0.001 0.001\n"
-    "plant.init.target.omega = uniform 2.85 3.15\n";
+// A sweep of the plan into `dir`: its engine, jobs, resume and progress.
+sweep::SweepSettings sweep_settings(const Plan& plan, const fs::path& dir, std::shared_ptr<const sweep::Design> design) {
+  sweep::SweepSettings settings;
+  settings.out_dir = dir;
+  settings.design = std::move(design);
+  settings.engine = plan.engine.factory;
+  settings.engine_name = plan.engine.name;
+  settings.jobs = plan.jobs;
+  settings.resume = plan.resume;
+  settings.progress = plan.progress;
+  return settings;
+}
 
 // The default reading's grid, each cell `draws` times under the start's uncertainty; the
 // per-cell sweep and its maps in DIR/probability/.
@@ -105,16 +112,9 @@ reproduction::ProbabilityMaps run_probability_maps(const Plan& plan, const sweep
   maps.draws = "target dx, dy uniform in +-1 mm and its spin uniform in 3 rad/s +-5 %";
   maps.directory = "probability";
   if (!report_only) {
-    sweep::SweepSettings settings;
-    settings.out_dir = dir;
-    settings.design = std::make_shared<sweep::PerCellDesign>(grid, sweep::parse_distributions(kStartUncertainty, "start"),
-                                                             draws, 1);
-    settings.engine = plan.engine.factory;
-    settings.engine_name = plan.engine.name;
-    settings.jobs = plan.jobs;
-    settings.resume = plan.resume;
-    settings.progress = plan.progress;
-    const sweep::SweepReport r = sweep::run_sweep(settings);
+    const sweep::SweepReport r = sweep::run_sweep(sweep_settings(
+        plan, dir,
+        std::make_shared<sweep::PerCellDesign>(grid, reproduction::start_uncertainty(), draws, 1)));
     if (!r.complete) throw std::runtime_error("probability maps: the sweep did not complete");
     maps.wall_seconds = r.wall_seconds;
     std::printf("reproduce: probability maps: %zu runs (%zu failed) in %.1f s with %u jobs\n", r.ran + r.already_done,
@@ -130,16 +130,9 @@ reproduction::ProbabilityMaps run_probability_maps(const Plan& plan, const sweep
 double run_variant(const Plan& plan, const reproduction::Variant& variant) {
   const fs::path dir = plan.out / variant.name;
   const auto assignments = sweep::parse_assignments(variant.assignments);
-  sweep::SweepSettings settings;
-  settings.out_dir = dir;
+  sweep::SweepSettings settings = sweep_settings(plan, dir, plan.design);
   sweep::apply(settings.base, assignments);
   settings.assignments = variant.assignments;
-  settings.design = plan.design;
-  settings.engine = plan.engine.factory;
-  settings.engine_name = plan.engine.name;
-  settings.jobs = plan.jobs;
-  settings.resume = plan.resume;
-  settings.progress = plan.progress;
   const sweep::SweepReport r = sweep::run_sweep(settings);
   if (!r.complete) throw std::runtime_error(variant.name + ": the sweep did not complete");
   std::printf("reproduce: %s: %zu runs (%zu failed, %zu already done) in %.1f s with %u jobs\n", variant.name.c_str(),

@@ -56,3 +56,16 @@ TEST(Variants, SelectionKeepsTheBaselineFirstAndRefusesUnknownNames) {
     EXPECT_NE(std::string(e.what()).find("target_dx_p10mm"), std::string::npos) << e.what();
   }
 }
+
+// The probability maps' uncertainty is the example file users are pointed to, draw for draw.
+TEST(Variants, TheStartUncertaintyIsTheExampleFile) {
+  const auto ours = start_uncertainty();
+  const auto example = sweep::read_distribution_file(DUALCAP_EXAMPLES_DIR "/start_uncertainty.dist");
+  ASSERT_EQ(ours.size(), example.size());
+  for (std::size_t i = 0; i < ours.size(); ++i) {
+    EXPECT_EQ(ours[i].parameter, example[i].parameter);
+    EXPECT_EQ(ours[i].kind, example[i].kind);
+    EXPECT_EQ(ours[i].a, example[i].a);
+    EXPECT_EQ(ours[i].b, example[i].b);
+  }
+}

@@ -92,4 +92,12 @@ std::vector<Variant> select_variants(std::string_view names) {
   return chosen;
 }
 
+std::vector<sweep::Distribution> start_uncertainty() {
+  return sweep::parse_distributions(
+      "plant.init.target.dx = uniform -0.001 0.001\n"
+      "plant.init.target.dy = uniform -0.001 0.001\n"
+      "plant.init.target.omega = uniform 2.85 3.15\n",
+      "the start's uncertainty");
+}
+
 }  // namespace dualcap::reproduction

@@ -1,5 +1,6 @@
-// The sweeps of a reproduction: the paper's grid under Table 2 as printed, and the variants
-// that each test one plausible cause of a difference from the paper (issue 5). A variant is a
+// The sweeps of a reproduction: the paper's grid under the default reading (Tables 1 and 2 as
+// printed, capture as a held grasp), the other readings, and the variants that each test one
+// plausible cause of a difference from the paper. A variant is a
 // set of parameter changes (the names of `dualcap sweep --list-parameters`) applied to every
 // run of the paper's grid; nothing about the model is tuned by it, it only asks "what if".
 #pragma once
@@ -7,6 +8,8 @@
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "dualcap/sweep/monte_carlo.hpp"
 
 namespace dualcap::reproduction {
 
@@ -25,5 +28,9 @@ struct Variant {
 // the baseline is always included, first, and each variant's reference comes before it.
 // std::invalid_argument naming an unknown variant.
 [[nodiscard]] std::vector<Variant> select_variants(std::string_view names);
+
+// The start's uncertainty of the probability maps: the target's position within +-1 mm of Table
+// 2's and its spin within +-5 % of 3 rad/s (as master/sweep/examples/start_uncertainty.dist).
+[[nodiscard]] std::vector<sweep::Distribution> start_uncertainty();
 
 }  // namespace dualcap::reproduction
