@@ -38,7 +38,6 @@ constexpr std::array kFlags{
     Flag{"--refine-step", "H", Arity::One, "system: the finer communication step used while a --refine-while signal is true"},
     Flag{"--parameters", "FILE.ssv", Arity::One, "system: a parameter set (names component.variable) over the .ssd's bindings"},
     Flag{"--strict", "", Arity::Switch, "system: refuse a component input that no connection drives (default: a warning)"},
-    Flag{"--error-tolerance", "TOL", Arity::One, "system: error-controlled step with rollback (not available in this version)"},
 };
 
 constexpr CommandSyntax kSyntax{

@@ -80,11 +80,6 @@ int simulate_system(const Arguments& args, const std::string& file, LoadOptions 
     throw UsageError("--input drives the inputs of a single FMU; a system's inputs come from its connections, "
                      "its parameter bindings and --set");
   }
-  if (args.has("--error-tolerance")) {
-    throw UsageError("--error-tolerance: the error-controlled communication step (with rollback through "
-                     "fmi2GetFMUstate/fmi2SetFMUstate) is not available in this version; use --step, or "
-                     "--refine-while SIGNAL --refine-step H for a finer step while a signal is true");
-  }
   SystemSetup setup;
   if (const auto name = args.value("--algorithm")) {
     const auto algorithm = parse_coupling_algorithm(*name);

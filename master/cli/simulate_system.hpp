@@ -10,8 +10,8 @@
 namespace dualcap::cli {
 
 // Flags that only make sense for a system; simulate refuses them for a single FMU.
-inline constexpr std::string_view kSystemOnlyFlags[] = {"--algorithm", "--refine-while", "--refine-step",
-                                                        "--parameters", "--error-tolerance", "--strict"};
+inline constexpr std::string_view kSystemOnlyFlags[] = {"--algorithm", "--refine-while", "--refine-step", "--parameters",
+                                                        "--strict"};
 
 // The run's times against each other before anything runs (FMU and system alike): a --start
 // after the default stop time names where that stop time came from (`stop_source`), and the

@@ -135,7 +135,6 @@ TEST_F(SystemCli, RefusesBadFlagsWithExitTwo) {
   };
   const std::vector<Case> cases{
       {{"--algorithm", "newton"}, "--algorithm: \"newton\" is not gauss-seidel or jacobi"},
-      {{"--error-tolerance", "1e-6"}, "not available in this version"},
       {{"--refine-step", "0.01"}, "--refine-while SIGNAL and --refine-step H go together"},
       {{"--refine-while", "ode.x", "--refine-step", "0.001"}, "the signal is Real, not Boolean"},
       // Issue 15: a refinement step no finer than the step would silently refine nothing.

@@ -1,6 +1,9 @@
 // The Co-Simulation calling sequence of FMI 2.0.5 (§4.2.4, the state table), written as data:
 // for every entry point, the set of states in which it may be called. One check in the layer
 // consults it, so every misuse gets the same answer: a log line and fmi2Error.
+//
+// fmi2FreeInstance has no row: it returns no status to refuse with, and freeing is safe in
+// every state (fmi2_functions.cpp deletes the instance without consulting the layer).
 #pragma once
 
 #include <array>
@@ -31,7 +34,6 @@ std::string_view to_string(Mode m);
 
 enum class Call : std::uint8_t {
   SetDebugLogging,
-  FreeInstance,
   SetupExperiment,
   EnterInitializationMode,
   ExitInitializationMode,
@@ -75,8 +77,9 @@ using enum Mode;
 inline constexpr ModeMask kAnyLive = instantiated | initialization_mode | step_complete |
                                      step_in_progress | step_failed | step_canceled | terminated |
                                      error;
-inline constexpr ModeMask kFreeOrReset = instantiated | initialization_mode | step_complete |
-                                         step_failed | step_canceled | terminated | error;
+// Reset and the FMU-state calls: every live state but a step in progress.
+inline constexpr ModeMask kResetOrState = instantiated | initialization_mode | step_complete |
+                                          step_failed | step_canceled | terminated | error;
 inline constexpr ModeMask kGetValue = initialization_mode | step_complete | step_failed |
                                       step_canceled | terminated | error;
 inline constexpr ModeMask kSetValue = instantiated | initialization_mode | step_complete;
@@ -85,12 +88,11 @@ inline constexpr ModeMask kStatus = step_complete | step_in_progress | step_fail
 
 inline constexpr std::array<CallRule, static_cast<std::size_t>(Call::count)> kCallRules{{
     {Call::SetDebugLogging, "fmi2SetDebugLogging", mask::kAnyLive},
-    {Call::FreeInstance, "fmi2FreeInstance", mask::kFreeOrReset},
     {Call::SetupExperiment, "fmi2SetupExperiment", bit(Mode::instantiated)},
     {Call::EnterInitializationMode, "fmi2EnterInitializationMode", bit(Mode::instantiated)},
     {Call::ExitInitializationMode, "fmi2ExitInitializationMode", bit(Mode::initialization_mode)},
     {Call::Terminate, "fmi2Terminate", Mode::step_complete | Mode::step_failed},
-    {Call::Reset, "fmi2Reset", mask::kFreeOrReset},
+    {Call::Reset, "fmi2Reset", mask::kResetOrState},
     {Call::GetReal, "fmi2GetReal", mask::kGetValue},
     {Call::GetInteger, "fmi2GetInteger", mask::kGetValue},
     {Call::GetBoolean, "fmi2GetBoolean", mask::kGetValue},
@@ -99,12 +101,12 @@ inline constexpr std::array<CallRule, static_cast<std::size_t>(Call::count)> kCa
     {Call::SetInteger, "fmi2SetInteger", mask::kSetValue},
     {Call::SetBoolean, "fmi2SetBoolean", mask::kSetValue},
     {Call::SetString, "fmi2SetString", mask::kSetValue},
-    {Call::GetFMUstate, "fmi2GetFMUstate", mask::kFreeOrReset},
-    {Call::SetFMUstate, "fmi2SetFMUstate", mask::kFreeOrReset},
-    {Call::FreeFMUstate, "fmi2FreeFMUstate", mask::kFreeOrReset},
-    {Call::SerializedFMUstateSize, "fmi2SerializedFMUstateSize", mask::kFreeOrReset},
-    {Call::SerializeFMUstate, "fmi2SerializeFMUstate", mask::kFreeOrReset},
-    {Call::DeSerializeFMUstate, "fmi2DeSerializeFMUstate", mask::kFreeOrReset},
+    {Call::GetFMUstate, "fmi2GetFMUstate", mask::kResetOrState},
+    {Call::SetFMUstate, "fmi2SetFMUstate", mask::kResetOrState},
+    {Call::FreeFMUstate, "fmi2FreeFMUstate", mask::kResetOrState},
+    {Call::SerializedFMUstateSize, "fmi2SerializedFMUstateSize", mask::kResetOrState},
+    {Call::SerializeFMUstate, "fmi2SerializeFMUstate", mask::kResetOrState},
+    {Call::DeSerializeFMUstate, "fmi2DeSerializeFMUstate", mask::kResetOrState},
     {Call::GetDirectionalDerivative, "fmi2GetDirectionalDerivative", mask::kGetValue},
     {Call::SetRealInputDerivatives, "fmi2SetRealInputDerivatives", mask::kSetValue},
     {Call::GetRealOutputDerivatives, "fmi2GetRealOutputDerivatives",

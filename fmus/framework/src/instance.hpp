@@ -146,7 +146,7 @@ fmi2Status Instance::guarded(Call call, Op&& op) noexcept {
   }
   if (status == fmi2Fatal) {
     layer_.mode = Mode::fatal;
-  } else if (status == fmi2Error && call != Call::FreeInstance) {
+  } else if (status == fmi2Error) {
     layer_.mode = Mode::error;
   }
   return status;

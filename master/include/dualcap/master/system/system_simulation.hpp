@@ -103,7 +103,6 @@ class SystemSimulation final : public Simulation {
 
   Slot slot_of(const Port& port);            // allocates a slot at setup
   [[nodiscard]] Slot find_slot(const Port& port) const;  // an existing one
-  void allocate_reads();
   void set_inputs(Unit& unit);
   void get_outputs(Unit& unit);
   void set_one(std::size_t component, std::size_t variable, Slot from);
