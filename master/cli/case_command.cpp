@@ -80,7 +80,7 @@ int case_main(std::span<const std::string_view> words) {
   // simulate's rule: rows at whole multiples of the step (else they alternate, e.g. 2 ms / 1 ms).
   if (settings.output_interval > 0.0) {
     try {
-      master::check_output_interval(settings.output_interval, step);
+      master::check_output_interval(settings.output_interval, step, "--output-interval");
     } catch (const std::invalid_argument& e) {
       throw UsageError(e.what());
     }

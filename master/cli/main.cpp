@@ -11,6 +11,8 @@
 
 #include "arguments.hpp"
 #include "command_table.hpp"
+#include "dualcap/sweep/sweep_runner.hpp"
+#include "setting_flags.hpp"
 
 namespace {
 
@@ -61,6 +63,12 @@ int main(int argc, char** argv) {
       print_error(command.name, e.what());
       std::fprintf(stderr, "run 'dualcap %.*s --help' for usage\n", static_cast<int>(command.name.size()),
                    command.name.data());
+      return 2;
+    } catch (const dualcap::master::SettingError& e) {
+      print_error(command.name, dualcap::cli::with_flag(e).c_str());
+      return 2;
+    } catch (const dualcap::sweep::SweepDirectoryError& e) {
+      print_error(command.name, dualcap::sweep::describe(e, {"--resume", "--out", "--set"}).c_str());
       return 2;
     } catch (const std::invalid_argument& e) {
       print_error(command.name, e.what());

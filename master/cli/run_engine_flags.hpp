@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <span>
+#include <stdexcept>
 #include <string>
 
 #include "arguments.hpp"
@@ -36,8 +37,13 @@ inline EngineChoice engine_choice(const Arguments& args) {
     if (*kind != sweep::EngineKind::fmu) throw UsageError("--system goes with --engine fmu");
     options.system_file = *system;
   }
-  return {sweep::engine_factory(*kind, options), engine,
-          options.system_file.empty() ? engine : engine + " " + options.system_file};
+  try {
+    return {sweep::engine_factory(*kind, options), engine,
+            options.system_file.empty() ? engine : engine + " " + options.system_file};
+  } catch (const sweep::MissingSystemError& e) {
+    throw std::invalid_argument("--engine fmu: no capture system at " + e.file().string() +
+                                " (build the target capture_ssp, or give --system FILE)");
+  }
 }
 
 // The --set values that sweep::parse_assignments would call "not a number" although they are

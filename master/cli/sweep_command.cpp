@@ -87,7 +87,11 @@ int sweep_main(std::span<const std::string_view> words) {
     settings.jobs = static_cast<unsigned>(*jobs);
   }
   settings.resume = args.has("--resume");
-  if (const auto shard = args.value("--shard")) settings.shard = sweep::parse_shard(*shard);
+  if (const auto text = args.value("--shard")) {
+    const auto shard = sweep::parse_shard(*text);
+    if (!shard) throw std::invalid_argument("--shard: \"" + *text + "\" is not K/N with 1 <= K <= N");
+    settings.shard = *shard;
+  }
   if (const auto max = whole_number(args, "--max-runs", 1)) settings.max_runs = *max;
   settings.progress = progress_mode(args);
   if (args.has("--isolate")) {

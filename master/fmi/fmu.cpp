@@ -38,15 +38,15 @@ std::filesystem::path linux64_binary(const std::filesystem::path& file,
                                      : "the archive has binaries for: " + platforms) + ")");
 }
 
-void check_platform(const std::filesystem::path& file, const Fmi2Functions& f) {
+// Throws LoadError without the FMU's name: resolve_functions puts it in front.
+void check_platform(const Fmi2Functions& f) {
   const char* version = f.getVersion();
   if (version == nullptr || std::string_view(version) != "2.0") {
-    throw LoadError(file.string() + ": fmi2GetVersion() returns \"" + (version ? version : "(null)") +
-                    "\", not \"2.0\"");
+    throw LoadError(std::string("fmi2GetVersion() returns \"") + (version ? version : "(null)") + "\", not \"2.0\"");
   }
   const char* platform = f.getTypesPlatform();
   if (platform == nullptr || std::string_view(platform) != "default") {
-    throw LoadError(file.string() + ": fmi2GetTypesPlatform() returns \"" + (platform ? platform : "(null)") +
+    throw LoadError(std::string("fmi2GetTypesPlatform() returns \"") + (platform ? platform : "(null)") +
                     "\", not \"default\"");
   }
 }
@@ -62,10 +62,9 @@ SharedLibrary open_library(const std::filesystem::path& file, const std::filesys
 Fmi2Functions resolve_functions(const std::filesystem::path& file, const SharedLibrary& library) {
   try {
     auto functions = Fmi2Functions::resolve(library);
-    check_platform(file, functions);
+    check_platform(functions);
     return functions;
   } catch (const LoadError& e) {
-    if (std::string_view(e.what()).starts_with(file.string() + ": ")) throw;
     throw LoadError(file.string() + ": " + e.what());
   }
 }

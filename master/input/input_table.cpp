@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "dualcap/master/fmi/instance.hpp"
+#include "dualcap/master/input/setting_error.hpp"
 #include "dualcap/master/model/value_text.hpp"
 
 namespace dualcap::master {
@@ -138,7 +139,7 @@ InputTable InputTable::parse(std::string_view csv, const model::ModelDescription
 
 InputTable InputTable::read(const std::filesystem::path& file, const model::ModelDescription& model) {
   std::ifstream in(file, std::ios::binary);
-  if (!in) throw std::invalid_argument("--input " + file.string() + ": cannot read the file");
+  if (!in) throw SettingError(Setting::input_table, file.string(), "cannot read the file");
   std::ostringstream content;
   content << in.rdbuf();
   return parse(content.str(), model, file.string());

@@ -6,6 +6,7 @@
 #include <type_traits>
 #include <variant>
 
+#include "dualcap/master/input/setting_error.hpp"
 #include "dualcap/master/model/value_text.hpp"
 
 namespace dualcap::master {
@@ -31,9 +32,9 @@ void check_settable(const model::ScalarVariable& v) {
     return {};
   }();
   if (!why.empty()) {
-    throw std::invalid_argument("--set " + v.name + ": cannot set " + model::in_quotes(v.name) + ", " + why +
-                                "; only parameters, inputs and variables with initial=\"exact\" or "
-                                "\"approx\" can be set");
+    throw SettingError(Setting::start_value, v.name,
+                       "cannot set " + model::in_quotes(v.name) + ", " + why +
+                           "; only parameters, inputs and variables with initial=\"exact\" or \"approx\" can be set");
   }
 }
 
@@ -42,21 +43,19 @@ void check_settable(const model::ScalarVariable& v) {
 StartValue make_start_value(const model::ModelDescription& model, std::string_view name, std::string_view text) {
   const auto index = model.index_of(name);
   if (!index) {
-    throw std::invalid_argument("--set " + std::string(name) + ": no variable named " + model::in_quotes(name) +
-                                " in model " + model::in_quotes(model.model_name));
+    throw SettingError(Setting::start_value, std::string(name),
+                       "no variable named " + model::in_quotes(name) + " in model " + model::in_quotes(model.model_name));
   }
   const auto& v = model.variables[*index];
   check_settable(v);
-  const std::string field = "--set " + v.name;
-  auto bad = [&](const std::string& expected) {
-    return std::invalid_argument(field + ": " + model::in_quotes(text) + " is not " + expected);
-  };
+  const auto refused = [&](const std::string& why) { return SettingError(Setting::start_value, v.name, why); };
+  auto bad = [&](const std::string& expected) { return refused(model::in_quotes(text) + " is not " + expected); };
   StartValue start{*index, {}};
   switch (v.type) {
     case VariableType::Real: {
       const auto value = model::parse_real(text);
       if (const auto range = model::real_range_problem(text)) {
-        throw std::invalid_argument(field + ": " + model::in_quotes(text) + " " + *range);
+        throw refused(model::in_quotes(text) + " " + *range);
       }
       if (!value || std::isnan(*value)) throw bad("a number (Real)");
       start.value = *value;
@@ -96,10 +95,10 @@ StartValue make_start_value(const model::ModelDescription& model, std::string_vi
     const double x = v.type == VariableType::Real ? std::get<double>(start.value)
                                                   : static_cast<double>(std::get<std::int32_t>(start.value));
     if (v.min && x < *v.min) {
-      throw std::invalid_argument(field + ": " + model::in_quotes(text) + " is below the minimum " + model::to_text(*v.min));
+      throw refused(model::in_quotes(text) + " is below the minimum " + model::to_text(*v.min));
     }
     if (v.max && x > *v.max) {
-      throw std::invalid_argument(field + ": " + model::in_quotes(text) + " is above the maximum " + model::to_text(*v.max));
+      throw refused(model::in_quotes(text) + " is above the maximum " + model::to_text(*v.max));
     }
   }
   return start;
@@ -108,7 +107,7 @@ StartValue make_start_value(const model::ModelDescription& model, std::string_vi
 StartValue parse_start_value(const model::ModelDescription& model, std::string_view assignment) {
   const auto equals = assignment.find('=');
   if (equals == std::string_view::npos || equals == 0) {
-    throw std::invalid_argument("--set: " + model::in_quotes(assignment) + " is not NAME=VALUE");
+    throw SettingError(Setting::start_value, "", model::in_quotes(assignment) + " is not NAME=VALUE");
   }
   return make_start_value(model, model::trim(assignment.substr(0, equals)), assignment.substr(equals + 1));
 }

@@ -4,6 +4,9 @@
 #include <stdexcept>
 #include <utility>
 
+#include "dualcap/master/input/setting_error.hpp"
+#include "dualcap/master/model/value_text.hpp"
+
 namespace dualcap::master {
 
 using model::VariableType;
@@ -19,8 +22,8 @@ SingleFmuSimulation::SingleFmuSimulation(std::shared_ptr<const Fmu> fmu, SingleF
     for (const auto& start : start_values_) {
       for (const auto& column : inputs_->columns()) {
         if (column.variable == start.variable) {
-          throw std::invalid_argument("--set " + model.variables[start.variable].name +
-                                      ": the input is also a column of the input table; give it one source");
+          throw SettingError(Setting::start_value, model.variables[start.variable].name,
+                             "the input is also a column of the input table; give it one source");
         }
       }
     }
@@ -34,8 +37,8 @@ SingleFmuSimulation::SingleFmuSimulation(std::shared_ptr<const Fmu> fmu, SingleF
     for (const auto& name : setup.recorded) {
       const auto index = model.index_of(name);
       if (!index) {
-        throw std::invalid_argument("--variables: no variable named \"" + name + "\" in model \"" +
-                                    model.model_name + "\"");
+        throw SettingError(Setting::recorded, "",
+                           "no variable named " + model::in_quotes(name) + " in model " + model::in_quotes(model.model_name));
       }
       recorded.push_back(*index);
     }

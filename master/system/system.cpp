@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "dualcap/master/fmi/errors.hpp"
+#include "dualcap/master/input/setting_error.hpp"
 #include "dualcap/master/model/value_text.hpp"
 
 namespace dualcap::master {
@@ -18,14 +19,6 @@ using model::VariableType;
 using ssp::ConnectorKind;
 
 namespace {
-
-// make_start_value's reason without its "--set NAME: " prefix, to put it in another context.
-std::string reason_of(const std::invalid_argument& e, std::string_view variable) {
-  std::string message = e.what();
-  const std::string prefix = "--set " + std::string(variable) + ": ";
-  if (message.starts_with(prefix)) message.erase(0, prefix.size());
-  return message;
-}
 
 std::optional<model::BaseUnit> fmu_base_unit(const model::ModelDescription& model, std::string_view unit) {
   for (const auto& u : model.units) {
@@ -350,8 +343,8 @@ void SystemLoader::bind(const ssp::ParameterBinding& binding, std::optional<std:
     const auto& variable = model.variables[port->index];
     try {
       set_start(port->component, make_start_value(model, variable.name, parameter.value));
-    } catch (const std::invalid_argument& e) {
-      refuse(reason_of(e, variable.name));
+    } catch (const SettingError& e) {
+      refuse(e.reason());
     }
   }
 }
@@ -425,36 +418,33 @@ std::optional<std::size_t> System::driver_of(const Port& port) const {
 SystemStartValue parse_system_start_value(const System& system, std::string_view assignment) {
   const auto equals = assignment.find('=');
   if (equals == std::string_view::npos || equals == 0) {
-    throw std::invalid_argument("--set: " + in_quotes(assignment) + " is not NAME=VALUE");
+    throw SettingError(Setting::start_value, "", in_quotes(assignment) + " is not NAME=VALUE");
   }
   const std::string name(model::trim(assignment.substr(0, equals)));
   const std::string_view text = assignment.substr(equals + 1);
   const auto port = system.find(name);
-  const std::string field = "--set " + name;
+  const auto refused = [&](const std::string& why) { return SettingError(Setting::start_value, name, why); };
   if (!port) {
     const auto dot = name.find('.');
     const std::string head = name.substr(0, std::min(dot, name.size()));
     for (const auto& c : system.components()) {
       if (c.name == head && dot != std::string::npos) {
-        throw std::invalid_argument(field + ": component " + in_quotes(head) + " (model " + in_quotes(c.model().model_name) +
-                                    ") has no variable " + in_quotes(name.substr(dot + 1)));
+        throw refused("component " + in_quotes(head) + " (model " + in_quotes(c.model().model_name) + ") has no variable " +
+                      in_quotes(name.substr(dot + 1)));
       }
     }
-    throw std::invalid_argument(field + ": no component or system connector " + in_quotes(head) +
-                                " (names on a system are component.variable)");
+    throw refused("no component or system connector " + in_quotes(head) + " (names on a system are component.variable)");
   }
   if (const auto driver = system.driver_of(*port)) {
-    throw std::invalid_argument(field + ": the input is driven by " + system.name_of(system.couplings()[*driver].from) +
-                                " (connection at line " + std::to_string(system.couplings()[*driver].line) +
-                                ") and takes its value from there");
+    throw refused("the input is driven by " + system.name_of(system.couplings()[*driver].from) + " (connection at line " +
+                  std::to_string(system.couplings()[*driver].line) + ") and takes its value from there");
   }
   if (port->is_system()) {
     const auto& connector = system.connectors()[port->index];
-    if (connector.kind == ConnectorKind::Output) throw std::invalid_argument(field + ": it is an output of the system");
+    if (connector.kind == ConnectorKind::Output) throw refused("it is an output of the system");
     const auto value = model::parse_value(connector.type, text);
     if (!value || (connector.type == VariableType::Real && std::isnan(std::get<double>(*value)))) {
-      throw std::invalid_argument(field + ": " + in_quotes(text) + " is not a valid " +
-                                  std::string(model::to_string(connector.type)));
+      throw refused(in_quotes(text) + " is not a valid " + std::string(model::to_string(connector.type)));
     }
     return {*port, *value};
   }
@@ -462,8 +452,8 @@ SystemStartValue parse_system_start_value(const System& system, std::string_view
   const auto& variable = model.variables[port->index];
   try {
     return {*port, make_start_value(model, variable.name, text).value};
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(field + ": " + reason_of(e, variable.name));
+  } catch (const SettingError& e) {
+    throw refused(e.reason());  // under the system's name, component.variable
   }
 }
 

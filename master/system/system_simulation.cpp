@@ -8,6 +8,7 @@
 #include <variant>
 
 #include "dualcap/master/algorithm/communication_grid.hpp"
+#include "dualcap/master/input/setting_error.hpp"
 #include "dualcap/master/model/value_text.hpp"
 
 namespace dualcap::master {
@@ -28,20 +29,90 @@ namespace {
 
 constexpr std::size_t kStringCapacity = 64;  // strings longer than this allocate when they grow
 
+// The ports to record: the names asked for, else the system's output connectors, else every
+// output of every component (in component order, then model order).
+std::vector<Port> recorded_ports(const System& system, const std::vector<std::string>& names) {
+  std::vector<Port> recorded;
+  for (const auto& name : names) {
+    const auto port = system.find(name);
+    if (!port) {
+      throw SettingError(Setting::recorded, "",
+                         "no variable " + model::in_quotes(name) +
+                             " in the system (names are component.variable, or a system connector)");
+    }
+    recorded.push_back(*port);
+  }
+  if (!names.empty()) return recorded;
+  for (std::size_t i = 0; i < system.connectors().size(); ++i) {
+    if (system.connectors()[i].kind == ssp::ConnectorKind::Output) recorded.push_back({Port::kSystem, i});
+  }
+  if (!recorded.empty()) return recorded;
+  const auto components = system.components();
+  for (std::size_t c = 0; c < components.size(); ++c) {
+    for (const auto& output : components[c].model().model_structure.outputs) recorded.push_back({c, output.variable});
+  }
+  return recorded;
+}
+
+// The Boolean signals of a refinement, checked: each exists and is Boolean, and every unit can
+// take the finer step.
+std::vector<Port> refinement_ports(const System& system, const StepRefinement& refinement) {
+  if (!(std::isfinite(refinement.step) && refinement.step > 0.0)) {
+    throw SettingError(Setting::refinement_step, "", "must be finite and > 0 (got " + model::to_text(refinement.step) + ")");
+  }
+  if (refinement.while_true.empty()) throw SettingError(Setting::refinement_step, "", "no signal to refine while");
+  std::vector<Port> refine;
+  for (const auto& name : refinement.while_true) {
+    const auto port = system.find(name);
+    if (!port) throw SettingError(Setting::refinement_signal, "", "no variable " + model::in_quotes(name) + " in the system");
+    if (system.type_of(*port) != VariableType::Boolean) {
+      throw SettingError(Setting::refinement_signal, name,
+                         "the signal is " + std::string(model::to_string(system.type_of(*port))) + ", not Boolean");
+    }
+    refine.push_back(*port);
+  }
+  for (const auto& c : system.components()) {
+    if (!c.fmu->co_simulation().can_handle_variable_communication_step_size) {
+      throw SettingError(Setting::refinement_step, "",
+                         "component " + model::in_quotes(c.name) +
+                             " cannot change its communication step (canHandleVariableCommunicationStepSize is false)");
+    }
+  }
+  return refine;
+}
+
 }  // namespace
 
 SystemSimulation::SystemSimulation(const System& system, SystemSetup setup)
     : system_(&system), algorithm_(setup.algorithm), order_(system.order().gauss_seidel) {
-  const auto components = system.components();
+  instantiate_units(setup.instance_options);
+  override_start_values(std::move(setup.start_values));
+  const std::vector<Port> recorded = recorded_ports(system, setup.recorded);
+  std::vector<Port> refine;
+  if (setup.refinement) {
+    refine = refinement_ports(system, *setup.refinement);
+    refine_step_ = setup.refinement->step;
+  }
+  allocate_signal_table(recorded, refine);
+  resolve_coupled_inputs();
+  resolve_channels(recorded);
+  for (const auto& port : refine) refine_slots_.push_back(find_slot(source_of(port)).index);
+}
+
+void SystemSimulation::instantiate_units(const InstanceOptions& options) {
+  const auto components = system_->components();
   units_.reserve(components.size());
   for (const auto& c : components) {
-    units_.push_back(Unit{Instance(c.fmu, c.name, setup.instance_options), c.start_values, {}, {}, {}, {}, {}, {}, {}, {}, {}});
+    units_.push_back(Unit{Instance(c.fmu, c.name, options), c.start_values, {}, {}, {}, {}, {}, {}, {}, {}, {}});
   }
-  // --set over the bindings; a system connector keeps its value in system_values_.
-  for (std::size_t i = 0; i < system.connectors().size(); ++i) {
-    system_values_.emplace_back(Port{Port::kSystem, i}, system.connectors()[i].value);
+}
+
+// --set over the bindings; a system connector keeps its value in system_values_.
+void SystemSimulation::override_start_values(std::vector<SystemStartValue> start_values) {
+  for (std::size_t i = 0; i < system_->connectors().size(); ++i) {
+    system_values_.emplace_back(Port{Port::kSystem, i}, system_->connectors()[i].value);
   }
-  for (auto& start : setup.start_values) {
+  for (auto& start : start_values) {
     if (start.port.is_system()) {
       system_values_[start.port.index].second = std::move(start.value);
       continue;
@@ -54,102 +125,70 @@ SystemSimulation::SystemSimulation(const System& system, SystemSetup setup)
       list.push_back({start.port.index, std::move(start.value)});
     }
   }
+}
 
-  // ---- what is recorded
-  std::vector<Port> recorded;
-  if (!setup.recorded.empty()) {
-    for (const auto& name : setup.recorded) {
-      const auto port = system.find(name);
-      if (!port) {
-        throw std::invalid_argument("--variables: no variable " + model::in_quotes(name) +
-                                    " in the system (names are component.variable, or a system connector)");
-      }
-      recorded.push_back(*port);
-    }
-  } else {
-    for (std::size_t i = 0; i < system.connectors().size(); ++i) {
-      if (system.connectors()[i].kind == ssp::ConnectorKind::Output) recorded.push_back({Port::kSystem, i});
-    }
-    if (recorded.empty()) {
-      for (std::size_t c = 0; c < components.size(); ++c) {
-        for (const auto& output : components[c].model().model_structure.outputs) recorded.push_back({c, output.variable});
-      }
-    }
+Port SystemSimulation::source_of(const Port& port) const {
+  // A system output shows the component output that drives it.
+  if (port.is_system() && system_->connectors()[port.index].kind == ssp::ConnectorKind::Output) {
+    if (const auto k = system_->driver_of(port)) return system_->couplings()[*k].from;
   }
-  std::vector<Port> refine;
-  if (setup.refinement) {
-    const auto& r = *setup.refinement;
-    if (!(std::isfinite(r.step) && r.step > 0.0)) {
-      throw std::invalid_argument("--refine-step must be finite and > 0 (got " + model::to_text(r.step) + ")");
-    }
-    if (r.while_true.empty()) throw std::invalid_argument("--refine-step needs --refine-while SIGNAL");
-    for (const auto& name : r.while_true) {
-      const auto port = system.find(name);
-      if (!port) throw std::invalid_argument("--refine-while: no variable " + model::in_quotes(name) + " in the system");
-      if (system.type_of(*port) != VariableType::Boolean) {
-        throw std::invalid_argument("--refine-while " + name + ": the signal is " +
-                                    std::string(model::to_string(system.type_of(*port))) + ", not Boolean");
-      }
-      refine.push_back(*port);
-    }
-    for (const auto& c : components) {
-      if (!c.fmu->co_simulation().can_handle_variable_communication_step_size) {
-        throw std::invalid_argument("--refine-step: component " + model::in_quotes(c.name) +
-                                    " cannot change its communication step (canHandleVariableCommunicationStepSize "
-                                    "is false)");
-      }
-    }
-    refine_step_ = r.step;
-  }
+  return port;
+}
 
-  // ---- the signal table: every unit's reads in consecutive slots per type
-  auto source_of = [&](const Port& port) -> Port {
-    // A system output shows the component output that drives it.
-    if (port.is_system() && system.connectors()[port.index].kind == ssp::ConnectorKind::Output) {
-      if (const auto k = system.driver_of(port)) return system.couplings()[*k].from;
-    }
-    return port;
-  };
-  std::vector<std::vector<std::size_t>> reads(components.size());
+// The outputs each unit is read for after it steps: coupled, recorded and refinement signals,
+// each once, in order of first need.
+std::vector<std::vector<std::size_t>> SystemSimulation::reads_per_unit(std::span<const Port> recorded,
+                                                                       std::span<const Port> refine) const {
+  std::vector<std::vector<std::size_t>> reads(units_.size());
   auto want = [&](const Port& p) {
     if (p.is_system()) return;
     auto& list = reads[p.component];
     if (std::find(list.begin(), list.end(), p.index) == list.end()) list.push_back(p.index);
   };
-  for (const auto& k : system.couplings()) want(k.from);
+  for (const auto& k : system_->couplings()) want(k.from);
   for (const auto& p : recorded) want(source_of(p));
   for (const auto& p : refine) want(source_of(p));
-  for (std::size_t c = 0; c < components.size(); ++c) {
-    const auto& model = components[c].model();
-    auto& unit = units_[c];
-    auto allocate = [&](Read& read, Table table, auto accepts, auto& storage) {
-      read.first = storage.size();
-      for (const std::size_t v : reads[c]) {
-        if (!accepts(model.variables[v].type)) continue;
-        read.vr.push_back(model.variables[v].value_reference);
-        slots_.push_back({Port{c, v}, Slot{table, storage.size()}});
-        storage.emplace_back();
-      }
-    };
-    allocate(unit.reals, Table::Real, [](VariableType t) { return t == VariableType::Real; }, reals_);
-    allocate(unit.integers, Table::Integer,
-             [](VariableType t) { return t == VariableType::Integer || t == VariableType::Enumeration; }, integers_);
-    allocate(unit.booleans, Table::Boolean, [](VariableType t) { return t == VariableType::Boolean; }, booleans_);
-    allocate(unit.strings, Table::String, [](VariableType t) { return t == VariableType::String; }, strings_);
-    unit.string_buffer.resize(unit.strings.vr.size(), nullptr);
-  }
+  return reads;
+}
+
+// Unit `c`'s reads in consecutive slots per type, so that one fmi2Get call per type fills them.
+void SystemSimulation::allocate_unit_reads(std::size_t c, std::span<const std::size_t> reads) {
+  const auto& model = system_->components()[c].model();
+  auto& unit = units_[c];
+  auto allocate = [&](Read& read, Table table, auto accepts, auto& storage) {
+    read.first = storage.size();
+    for (const std::size_t v : reads) {
+      if (!accepts(model.variables[v].type)) continue;
+      read.vr.push_back(model.variables[v].value_reference);
+      slots_.push_back({Port{c, v}, Slot{table, storage.size()}});
+      storage.emplace_back();
+    }
+  };
+  allocate(unit.reals, Table::Real, [](VariableType t) { return t == VariableType::Real; }, reals_);
+  allocate(unit.integers, Table::Integer,
+           [](VariableType t) { return t == VariableType::Integer || t == VariableType::Enumeration; }, integers_);
+  allocate(unit.booleans, Table::Boolean, [](VariableType t) { return t == VariableType::Boolean; }, booleans_);
+  allocate(unit.strings, Table::String, [](VariableType t) { return t == VariableType::String; }, strings_);
+  unit.string_buffer.resize(unit.strings.vr.size(), nullptr);
+}
+
+void SystemSimulation::allocate_signal_table(std::span<const Port> recorded, std::span<const Port> refine) {
+  const auto reads = reads_per_unit(recorded, refine);
+  for (std::size_t c = 0; c < units_.size(); ++c) allocate_unit_reads(c, reads[c]);
   for (auto& text : strings_) text.reserve(kStringCapacity);
   // System connectors that are sources (or undriven outputs) hold their own value.
-  for (std::size_t i = 0; i < system.connectors().size(); ++i) {
+  for (std::size_t i = 0; i < system_->connectors().size(); ++i) {
     const Port port{Port::kSystem, i};
     if (source_of(port) == port) (void)slot_of(port);
   }
+}
 
-  // ---- the writes: every coupled input of a component
-  for (const auto& k : system.couplings()) {
+// Every coupled input of a component, as a position in its unit's fmi2Set block of that type.
+void SystemSimulation::resolve_coupled_inputs() {
+  for (const auto& k : system_->couplings()) {
     if (k.to.is_system()) continue;
     auto& unit = units_[k.to.component];
-    const auto& variable = components[k.to.component].model().variables[k.to.index];
+    const auto& variable = system_->components()[k.to.component].model().variables[k.to.index];
     const Slot from = find_slot(k.from);
     auto add = [&](auto& write) {
       write.vr.push_back(variable.value_reference);
@@ -163,12 +202,14 @@ SystemSimulation::SystemSimulation(const System& system, SystemSetup setup)
       case Table::String: add(unit.string_inputs); break;
     }
   }
+}
 
-  // ---- channels
+// One channel per recorded port, copied from its source's slot by sample().
+void SystemSimulation::resolve_channels(std::span<const Port> recorded) {
   std::size_t next_number = 0, next_string = 0;
   for (const auto& port : recorded) {
-    const auto type = system.type_of(port);
-    Channel channel{system.name_of(port), type, system.unit_of(port), 0};
+    const auto type = system_->type_of(port);
+    Channel channel{system_->name_of(port), type, system_->unit_of(port), 0};
     channel.slot = type == VariableType::String ? next_string++ : next_number++;
     const Slot from = find_slot(source_of(port));
     sample_copies_[static_cast<std::size_t>(from.table)].push_back({from.index, channel.slot});
@@ -176,7 +217,6 @@ SystemSimulation::SystemSimulation(const System& system, SystemSetup setup)
   }
   numbers_.resize(next_number);
   texts_.resize(next_string);
-  for (const auto& port : refine) refine_slots_.push_back(find_slot(source_of(port)).index);
 }
 
 SystemSimulation::Slot SystemSimulation::slot_of(const Port& port) {

@@ -11,6 +11,7 @@
 #include "dualcap/master/fmi/errors.hpp"
 #include "dualcap/master/fmi/fmu.hpp"
 #include "dualcap/master/fmi/instance.hpp"
+#include "dualcap/master/input/setting_error.hpp"
 #include "dualcap/master/observer/recorder.hpp"
 #include "dualcap/master/simulation/single_fmu.hpp"
 #include "support/expect_error.hpp"
@@ -260,8 +261,8 @@ TEST(FmuApi, AStartValueAndAnInputColumnForOneInputAreRefused) {
   SingleFmuSetup setup;
   setup.inputs = InputTable::parse("time,real_in\n0,0\n", fmu->model(), "in.csv");
   setup.start_values = {parse_start_value(fmu->model(), "real_in=2")};
-  EXPECT_TRUE(contains_all(error_message<std::invalid_argument>([&] { SingleFmuSimulation(fmu, std::move(setup)); }),
-                           {"--set real_in: the input is also a column of the input table"}));
+  EXPECT_TRUE(contains_all(error_message<SettingError>([&] { SingleFmuSimulation(fmu, std::move(setup)); }),
+                           {"start value real_in: the input is also a column of the input table"}));
 }
 
 // ---- Discard, errors, logging

@@ -5,6 +5,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "dualcap/master/input/setting_error.hpp"
 #include "dualcap/master/input/start_values.hpp"
 #include "dualcap/master/model/parse_model_description.hpp"
 #include "support/expect_error.hpp"
@@ -23,8 +24,16 @@ const model::ModelDescription& load(const char* name) {
   return it->second;
 }
 
+// The refusal as the CLI words it: the library's SettingError described with the flag --set.
 std::string refusal(const char* model_file, const std::string& assignment) {
-  return error_message<std::invalid_argument>([&] { (void)parse_start_value(load(model_file), assignment); });
+  try {
+    (void)parse_start_value(load(model_file), assignment);
+  } catch (const SettingError& e) {
+    EXPECT_EQ(e.setting(), Setting::start_value);
+    return e.describe("--set");
+  }
+  ADD_FAILURE() << assignment << " was not refused with a SettingError";
+  return {};
 }
 
 TEST(StartValues, ParsesEachTypeAgainstTheModel) {
@@ -39,6 +48,17 @@ TEST(StartValues, ParsesEachTypeAgainstTheModel) {
   EXPECT_EQ(std::get<std::int32_t>(parse_start_value(ft, "enum_in=blue").value), 3);
   EXPECT_EQ(std::get<std::int32_t>(parse_start_value(ft, "enum_in=2").value), 2);
   EXPECT_EQ(std::get<double>(parse_start_value(load("bouncing_ball.xml"), "v0=+inf").value), INFINITY);
+}
+
+TEST(StartValues, TheRefusalCarriesTheVariableAndNamesNoFlag) {
+  try {
+    (void)parse_start_value(load("feedthrough.xml"), "int_in=1.5");
+    ADD_FAILURE() << "not refused";
+  } catch (const SettingError& e) {
+    EXPECT_EQ(e.subject(), "int_in");
+    EXPECT_EQ(e.reason(), "\"1.5\" is not a 32-bit integer (Integer)");
+    EXPECT_STREQ(e.what(), "start value int_in: \"1.5\" is not a 32-bit integer (Integer)");
+  }
 }
 
 TEST(StartValues, RefusesUnknownNamesAndWhatCannotBeSet) {

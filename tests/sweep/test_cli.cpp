@@ -136,7 +136,15 @@ TEST(SweepCommand, SweepsAGridShardsItAndMergesTheShards) {
 
 TEST(SweepCommand, RefusesBadOptions) {
   ScratchDir dir("sweep-cli");
-  EXPECT_EQ(run_dualcap({"sweep", "--shard", "3/2"}, dir.path()).exit_code, 2);
+  const auto shard = run_dualcap({"sweep", "--shard", "3/2"}, dir.path());
+  EXPECT_EQ(shard.exit_code, 2);
+  EXPECT_NE(shard.err.find("--shard: \"3/2\" is not K/N with 1 <= K <= N"), std::string::npos) << shard.err;
+  // The library's typed refusal, in the CLI's words: which flags choose another system.
+  const auto no_system = run_dualcap({"sweep", "--engine", "fmu", "--system", "nowhere.ssp"}, dir.path());
+  EXPECT_EQ(no_system.exit_code, 2);
+  EXPECT_NE(no_system.err.find("--engine fmu: no capture system at nowhere.ssp (build the target capture_ssp, or give --system FILE)"),
+            std::string::npos)
+      << no_system.err;
   EXPECT_EQ(run_dualcap({"sweep", "--jobs", "0"}, dir.path()).exit_code, 2);
   EXPECT_EQ(run_dualcap({"sweep", "--monte-carlo", "5"}, dir.path()).exit_code, 2);
   EXPECT_EQ(run_dualcap({"sweep", "--engine", "warp"}, dir.path()).exit_code, 2);

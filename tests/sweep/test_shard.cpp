@@ -32,7 +32,7 @@ TEST(Shard, SlicesCoverEachIdExactlyOnce) {
 }
 
 TEST(Shard, ParsesKOverN) {
-  const Shard s = parse_shard("3/16");
+  const Shard s = parse_shard("3/16").value();
   EXPECT_EQ(s.index, 3u);
   EXPECT_EQ(s.count, 16u);
   EXPECT_EQ(s.text(), "3/16");
@@ -40,6 +40,6 @@ TEST(Shard, ParsesKOverN) {
   EXPECT_TRUE(s.selects(18));
   EXPECT_FALSE(s.selects(3));
   for (const char* bad : {"0/4", "5/4", "1/0", "1", "a/b", "1/4x", "-1/4", "/4", ""}) {
-    EXPECT_THROW((void)parse_shard(bad), std::invalid_argument) << bad;
+    EXPECT_FALSE(parse_shard(bad)) << bad;
   }
 }

@@ -3,12 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "dualcap/scenario/direct_run.hpp"
 #include "dualcap/sweep/monte_carlo.hpp"
+#include "dualcap/sweep/sweep_runner.hpp"
 #include "dualcap/sweep/sweep_table.hpp"
 #include "support.hpp"
 
@@ -129,12 +131,31 @@ TEST(Sweep, ResumeRefusesAnotherSweepsDirectory) {
   ScratchDir dir("sweep");
   (void)run_sweep(support::small_sweep(dir / "out", 2));
   // Without --resume an existing table is not overwritten.
-  EXPECT_THROW((void)run_sweep(support::small_sweep(dir / "out", 2)), std::invalid_argument);
+  const auto refusal = [](const SweepSettings& s) -> std::optional<SweepDirectoryError> {
+    try {
+      (void)run_sweep(s);
+    } catch (const SweepDirectoryError& e) {
+      return e;
+    }
+    return std::nullopt;
+  };
+  const auto exists = refusal(support::small_sweep(dir / "out", 2));
+  ASSERT_TRUE(exists);
+  EXPECT_EQ(exists->kind(), SweepDirectoryError::Kind::table_exists);
+  EXPECT_EQ(exists->file(), dir / "out" / "sweep.csv");
+  // The library's words, and the CLI's with its flags.
+  EXPECT_NE(std::string(exists->what()).find("exists: resuming finishes that sweep, or choose another output directory"),
+            std::string::npos)
+      << exists->what();
+  EXPECT_NE(describe(*exists, {"--resume", "--out", "--set"}).find("exists: --resume finishes that sweep, or choose another --out"),
+            std::string::npos);
   // Other --set values: sweep.json differs.
   SweepSettings other = support::small_sweep(dir / "out", 2);
   other.resume = true;
   other.assignments.push_back("contact.contact.friction=0.2");
-  EXPECT_THROW((void)run_sweep(other), std::invalid_argument);
+  const auto differs = refusal(other);
+  ASSERT_TRUE(differs);
+  EXPECT_EQ(differs->kind(), SweepDirectoryError::Kind::manifest_differs);
   // Rows whose values are not the design's for their id.
   std::string table = support::read_text(dir / "out" / "sweep.csv");
   const auto at = table.find("\n3,65,");

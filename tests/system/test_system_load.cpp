@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "dualcap/master/fmi/errors.hpp"
+#include "dualcap/master/input/setting_error.hpp"
 #include "dualcap/master/ssp/system_package.hpp"
 #include "dualcap/master/system/system.hpp"
 #include "support/expect_error.hpp"
@@ -181,8 +182,16 @@ TEST(SystemStartValue, ParsesComponentVariablesAndRefusesTheRest) {
   const auto k = parse_system_start_value(system, "ode.k=3.5");
   EXPECT_EQ(system.name_of(k.port), "ode.k");
   EXPECT_EQ(std::get<double>(k.value), 3.5);
-  auto refused = [&](const char* text) {
-    return error_message<std::invalid_argument>([&] { (void)parse_system_start_value(system, text); });
+  // A typed refusal of the start value, as the CLI words it with its flag.
+  auto refused = [&](const char* text) -> std::string {
+    try {
+      (void)parse_system_start_value(system, text);
+    } catch (const SettingError& e) {
+      EXPECT_EQ(e.setting(), Setting::start_value) << text;
+      return e.describe("--set");
+    }
+    ADD_FAILURE() << text << " was not refused with a SettingError";
+    return {};
   };
   EXPECT_TRUE(contains_all(refused("ode.nope=1"), {"--set ode.nope: component \"ode\" (model \"CoupledDahlquist\") has no variable \"nope\""}));
   EXPECT_TRUE(contains_all(refused("zz.k=1"), {"--set zz.k: no component or system connector \"zz\""}));

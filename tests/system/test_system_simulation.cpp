@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "dualcap/master/input/setting_error.hpp"
 #include "dualcap/master/observer/recorder.hpp"
 #include "dualcap/master/ssp/system_package.hpp"
 #include "dualcap/master/system/system_simulation.hpp"
@@ -275,19 +276,19 @@ TEST_F(FeedthroughLoop, SetOverridesTheBinding) {
 TEST_F(FeedthroughLoop, RefusesBadRecordingAndRefinementNames) {
   SystemSetup unknown;
   unknown.recorded = {"ode.nope"};
-  EXPECT_TRUE(contains_all(error_message<std::invalid_argument>([&] { SystemSimulation s(*system_, unknown); }),
-                           {"--variables: no variable \"ode.nope\""}));
+  EXPECT_TRUE(contains_all(error_message<SettingError>([&] { SystemSimulation s(*system_, unknown); }),
+                           {"recorded variables: no variable \"ode.nope\""}));
   SystemSetup real;
   real.refinement = StepRefinement{{"ode.x"}, 0.01};
-  EXPECT_TRUE(contains_all(error_message<std::invalid_argument>([&] { SystemSimulation s(*system_, real); }),
-                           {"--refine-while ode.x: the signal is Real, not Boolean"}));
+  EXPECT_TRUE(contains_all(error_message<SettingError>([&] { SystemSimulation s(*system_, real); }),
+                           {"refinement signal ode.x: the signal is Real, not Boolean"}));
   SystemSetup zero;
   zero.refinement = StepRefinement{{"ft.bool_out"}, 0.0};
-  EXPECT_TRUE(contains_all(error_message<std::invalid_argument>([&] { SystemSimulation s(*system_, zero); }),
-                           {"--refine-step must be finite and > 0"}));
+  EXPECT_TRUE(contains_all(error_message<SettingError>([&] { SystemSimulation s(*system_, zero); }),
+                           {"refinement step: must be finite and > 0"}));
   SystemSetup fixed;
   fixed.refinement = StepRefinement{{"ft.bool_out"}, 0.01};
-  EXPECT_TRUE(contains_all(error_message<std::invalid_argument>([&] { SystemSimulation s(*system_, fixed); }),
+  EXPECT_TRUE(contains_all(error_message<SettingError>([&] { SystemSimulation s(*system_, fixed); }),
                            {"component \"ft\" cannot change its communication step"}));
 }
 

@@ -62,7 +62,7 @@ struct Pipe {
 // inherit this child's pipe ends (which would keep them open past this child's exit).
 Pipe make_pipe() {
   int fds[2];
-  if (pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error(std::string("--isolate: cannot make a pipe: ") + std::strerror(errno));
+  if (pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error(std::string("isolated run: cannot make a pipe: ") + std::strerror(errno));
   return {Fd(fds[0]), Fd(fds[1])};
 }
 
@@ -188,7 +188,7 @@ pid_t spawn_child(const IsolationSettings& settings, std::size_t id, const std::
   posix_spawnattr_setflags(&setup.attr, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETPGROUP);
   pid_t pid = 0;
   const int error = posix_spawn(&pid, argv[0], &setup.actions, &setup.attr, argv.data(), envp.data());
-  if (error != 0) throw std::runtime_error("--isolate: cannot start " + words.front() + ": " + std::strerror(error));
+  if (error != 0) throw std::runtime_error("isolated run: cannot start " + words.front() + ": " + std::strerror(error));
   return pid;
 }
 

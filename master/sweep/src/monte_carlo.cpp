@@ -109,7 +109,7 @@ std::vector<Distribution> read_distribution_file(const std::filesystem::path& fi
 MonteCarloDesign::MonteCarloDesign(std::vector<Distribution> distributions, std::size_t runs, std::uint64_t seed)
     : distributions_(std::move(distributions)), runs_(runs), seed_(seed) {
   if (distributions_.empty()) throw std::invalid_argument("Monte Carlo: no distributions");
-  if (runs_ == 0) throw std::invalid_argument("--monte-carlo: the number of runs must be > 0");
+  if (runs_ == 0) throw std::invalid_argument("Monte Carlo: the number of runs must be > 0");
   for (const Distribution& d : distributions_) parameters_.push_back(d.parameter);
 }
 

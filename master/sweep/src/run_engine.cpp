@@ -28,8 +28,7 @@ EngineFactory engine_factory(EngineKind kind, const EngineOptions& options) {
       const std::filesystem::path system =
           options.system_file.empty() ? default_capture_system() : std::filesystem::path(options.system_file);
       if (!std::filesystem::exists(system)) {
-        throw std::invalid_argument("--engine fmu: no capture system at " + system.string() +
-                                    " (build the target capture_ssp, or give --system FILE)");
+        throw MissingSystemError(system);
       }
       return [system] { return std::make_unique<FmuEngine>(system); };
     }

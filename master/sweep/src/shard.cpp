@@ -1,7 +1,6 @@
 #include "dualcap/sweep/shard.hpp"
 
 #include <charconv>
-#include <stdexcept>
 
 namespace dualcap::sweep {
 namespace {
@@ -19,13 +18,13 @@ std::size_t Shard::size_of(std::size_t total) const noexcept {
 
 std::string Shard::text() const { return std::to_string(index) + "/" + std::to_string(count); }
 
-Shard parse_shard(std::string_view text) {
+std::optional<Shard> parse_shard(std::string_view text) {
   const auto slash = text.find('/');
   Shard shard;
   if (slash == std::string_view::npos || !parse_count(text.substr(0, slash), shard.index) ||
       !parse_count(text.substr(slash + 1), shard.count) || shard.count == 0 || shard.index == 0 ||
       shard.index > shard.count) {
-    throw std::invalid_argument("--shard: \"" + std::string(text) + "\" is not K/N with 1 <= K <= N");
+    return std::nullopt;
   }
   return shard;
 }

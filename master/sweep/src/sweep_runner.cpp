@@ -4,16 +4,18 @@
 #include <cerrno>
 #include <chrono>
 #include <cmath>
-#include <optional>
-#include <utility>
 #include <cstdio>
 #include <exception>
 #include <functional>
 #include <mutex>
+#include <optional>
+#include <span>
 #include <stdexcept>
+#include <string_view>
 #include <system_error>
 #include <thread>
 #include <unordered_set>
+#include <utility>
 
 #include "dualcap/master/io/atomic_file.hpp"
 #include "dualcap/sweep/sweep_table.hpp"
@@ -25,21 +27,35 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// --resume's check of OUT/sweep.json: missing, not ours, or another sweep's, each said as such.
+// The line that marks a sweep.json as ours.
+constexpr std::string_view kManifestFormat = "\"format\": \"dualcap sweep 1\"";
+
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+// A SweepDirectoryError in words, with the options named as `names` says.
+std::string directory_problem(SweepDirectoryError::Kind kind, const std::filesystem::path& path, const SweepOptionNames& names) {
+  const std::string file = path.string();
+  const std::string advice = "resume with the same options, or choose another " + std::string(names.out);
+  switch (kind) {
+    case SweepDirectoryError::Kind::table_exists:
+      return file + " exists: " + std::string(names.resume) + " finishes that sweep, or choose another " + std::string(names.out);
+    case SweepDirectoryError::Kind::manifest_missing:
+      return file + " is missing: without it the rows of sweep.csv cannot be told to belong to this sweep; " + advice;
+    case SweepDirectoryError::Kind::manifest_foreign:
+      return file + " is not a sweep.json written by dualcap sweep (no " + std::string(kManifestFormat) + "); " + advice;
+    case SweepDirectoryError::Kind::manifest_differs:
+      return file + " describes another sweep (engine, design, " + std::string(names.set) + " or shard differ): " + advice;
+  }
+  return file + ": not this sweep's directory";
+}
+
+// A resumed sweep's check of OUT/sweep.json: missing, not ours, or another sweep's.
 void check_manifest(const std::filesystem::path& file, const std::string& expected) {
-  const auto advice = "resume with the same options, or choose another --out";
-  if (!std::filesystem::exists(file)) {
-    throw std::invalid_argument(file.string() + " is missing: without it the rows of sweep.csv cannot be told to belong to this " +
-                                "sweep; " + advice);
-  }
+  using enum SweepDirectoryError::Kind;
+  if (!std::filesystem::exists(file)) throw SweepDirectoryError(manifest_missing, file);
   const std::string content = text::read_file(file);
-  if (content.find("\"format\": \"dualcap sweep 1\"") == std::string::npos) {
-    throw std::invalid_argument(file.string() + " is not a sweep.json written by dualcap sweep (no \"format\": \"dualcap sweep 1\"); " +
-                                advice);
-  }
-  if (content != expected) {
-    throw std::invalid_argument(file.string() + " describes another sweep (engine, design, --set or shard differ): " + advice);
-  }
+  if (content.find(kManifestFormat) == std::string::npos) throw SweepDirectoryError(manifest_foreign, file);
+  if (content != expected) throw SweepDirectoryError(manifest_differs, file);
 }
 
 // The run ids the design gives the rows found, checked value by value: --resume into a
@@ -194,7 +210,7 @@ RunRecord run_point(RunEngine& engine, const SweepSettings& s, std::size_t id) {
   } catch (...) {
     record.error = "unknown error";
   }
-  record.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  record.wall_seconds = seconds_since(start);
   return record;
 }
 
@@ -211,140 +227,210 @@ std::string sweep_manifest(const SweepSettings& s) {
   return j;
 }
 
-SweepReport run_sweep(const SweepSettings& s) {
-  if (!s.design) throw std::invalid_argument("sweep: no design");
-  if (!s.engine && !s.isolation) throw std::invalid_argument("sweep: no engine");
-  const auto start = Clock::now();
-  std::filesystem::create_directories(s.out_dir);
-  const std::filesystem::path table_file = s.out_dir / "sweep.csv";
-  const std::filesystem::path manifest_file = s.out_dir / "sweep.json";
-  const std::string header = sweep_header(s.design->parameters());
-  const std::string manifest = sweep_manifest(s);
+namespace {
 
-  SweepReport report;
-  report.table = table_file;
-  report.design_runs = s.design->size();
-  report.shard_runs = s.shard.size_of(s.design->size());
+// Where a sweep's files are, and what they must hold.
+struct SweepFiles {
+  std::filesystem::path table;     // OUT/sweep.csv
+  std::filesystem::path manifest;  // OUT/sweep.json
+  std::string header;              // sweep.csv's first line
+  std::string manifest_text;       // sweep.json's content
+};
 
+SweepFiles sweep_files(const SweepSettings& s) {
+  return {s.out_dir / "sweep.csv", s.out_dir / "sweep.json", sweep_header(s.design->parameters()), sweep_manifest(s)};
+}
+
+// What a sweep finds in its directory: the runs already done, and whether its files are this
+// invocation's to make (a new sweep) or are there (a resumed one).
+struct Resumed {
   std::unordered_set<std::size_t> done;
-  bool created_here = false;  // a new sweep: sweep.csv and sweep.json are this invocation's to make
-  if (std::filesystem::exists(table_file)) {
-    if (!s.resume) {
-      throw std::invalid_argument(table_file.string() + " exists: --resume finishes that sweep, or choose another --out");
-    }
-    check_manifest(manifest_file, manifest);
-    SweepTable table = read_sweep_table(table_file);
-    if (table.header != header) {
-      throw std::invalid_argument(table_file.string() + ": its columns differ from this sweep's");
-    }
-    check_rows_belong(table, s, table_file);
-    for (const SweepRow& row : table.rows) done.insert(row.id);
-    // A row cut by the interruption goes, so that appending starts on a fresh line.
-    if (table.dropped_partial_line) write_sorted_table(table_file, header, std::move(table.rows));
-  } else {
-    created_here = true;
-  }
-  report.already_done = done.size();
+  bool new_sweep = true;
+};
 
+Resumed resume_existing(const SweepSettings& s, const SweepFiles& files) {
+  if (!std::filesystem::exists(files.table)) return {};
+  if (!s.resume) throw SweepDirectoryError(SweepDirectoryError::Kind::table_exists, files.table);
+  check_manifest(files.manifest, files.manifest_text);
+  SweepTable table = read_sweep_table(files.table);
+  if (table.header != files.header) {
+    throw std::invalid_argument(files.table.string() + ": its columns differ from this sweep's");
+  }
+  check_rows_belong(table, s, files.table);
+  Resumed resumed;
+  resumed.new_sweep = false;
+  for (const SweepRow& row : table.rows) resumed.done.insert(row.id);
+  // A row cut by the interruption goes, so that appending starts on a fresh line.
+  if (table.dropped_partial_line) write_sorted_table(files.table, files.header, std::move(table.rows));
+  return resumed;
+}
+
+// The shard's run ids not yet done, at most max_runs of them.
+std::vector<std::size_t> pending_runs(const SweepSettings& s, const std::unordered_set<std::size_t>& done) {
   std::vector<std::size_t> pending;
   for (std::size_t id = s.shard.index - 1; id < s.design->size(); id += s.shard.count) {
     if (!done.contains(id)) pending.push_back(id);
     if (s.max_runs && pending.size() >= *s.max_runs) break;
   }
+  return pending;
+}
 
-  unsigned jobs = s.jobs != 0 ? s.jobs : std::max(1u, std::thread::hardware_concurrency());
-  if (pending.size() < jobs) jobs = static_cast<unsigned>(std::max<std::size_t>(1, pending.size()));
-  report.jobs = jobs;
+// The jobs asked for (0: every core), no more than there are runs, at least one.
+unsigned worker_count(unsigned requested, std::size_t runs) {
+  unsigned jobs = requested != 0 ? requested : std::max(1u, std::thread::hardware_concurrency());
+  if (runs < jobs) jobs = static_cast<unsigned>(std::max<std::size_t>(1, runs));
+  return jobs;
+}
+
+// The pending runs, handed out one at a time to the workers; the first error that ends the
+// sweep (an engine that cannot be made, an --isolate child that cannot start) stops them all.
+class WorkQueue {
+ public:
+  WorkQueue(std::span<const std::size_t> pending, std::stop_token stop) : pending_(pending), stop_(std::move(stop)) {}
+
+  // The next run id; nullopt when all are taken, the sweep failed or a stop was requested.
+  std::optional<std::size_t> next() {
+    if (abort_ || stop_.stop_requested()) return std::nullopt;
+    const std::size_t i = next_++;
+    if (i >= pending_.size()) return std::nullopt;
+    return pending_[i];
+  }
+  void fail(std::exception_ptr error) {
+    const std::lock_guard lock(mutex_);
+    if (!error_) error_ = std::move(error);
+    abort_ = true;
+  }
+  void rethrow_failure() const {
+    if (error_) std::rethrow_exception(error_);
+  }
+
+ private:
+  std::span<const std::size_t> pending_;
+  std::stop_token stop_;
+  std::atomic<std::size_t> next_{0};
+  std::atomic<bool> abort_{false};
+  std::mutex mutex_;
+  std::exception_ptr error_;
+};
+
+void engine_worker(const SweepSettings& s, WorkQueue& queue, TableAppender& appender) {
+  std::unique_ptr<RunEngine> engine;
+  try {
+    engine = s.engine();  // each worker its own engine (and FMU instances)
+  } catch (...) {
+    queue.fail(std::current_exception());
+    return;
+  }
+  while (const auto id = queue.next()) appender.append(run_point(*engine, s, *id));
+}
+
+// `fields`: the columns of a row, which a child's row must have.
+void isolated_worker(const SweepSettings& s, WorkQueue& queue, TableAppender& appender, std::size_t fields) {
+  while (const auto id = queue.next()) {
+    const auto run_start = Clock::now();
+    ChildOutcome child;
+    try {
+      child = run_in_child(*s.isolation, *id, fields, s.stop);
+    } catch (...) {
+      queue.fail(std::current_exception());
+      return;
+    }
+    switch (child.kind) {
+      case ChildOutcome::Kind::row: appender.append_line(child.text, row_failed(child.text)); break;
+      case ChildOutcome::Kind::crashed:
+        appender.append(failed_record(s, *id, child.text, seconds_since(run_start)));
+        break;
+      case ChildOutcome::Kind::setup_error:
+        queue.fail(std::make_exception_ptr(std::runtime_error(child.text)));
+        return;
+      case ChildOutcome::Kind::interrupted: return;
+    }
+  }
+}
+
+// Runs `pending` on `jobs` workers; rethrows the error that ended the sweep, if any.
+void run_workers(const SweepSettings& s, std::span<const std::size_t> pending, unsigned jobs, TableAppender& appender,
+                 std::size_t fields) {
+  WorkQueue queue(pending, s.stop);
+  {
+    std::vector<std::jthread> workers;
+    for (unsigned w = 0; w < jobs && !pending.empty(); ++w) {
+      if (s.isolation) {
+        workers.emplace_back([&] { isolated_worker(s, queue, appender, fields); });
+      } else {
+        workers.emplace_back([&] { engine_worker(s, queue, appender); });
+      }
+    }
+  }  // the jthreads join here
+  queue.rethrow_failure();
+}
+
+struct Tally {
+  std::size_t ran = 0;
+  std::size_t failed = 0;
+};
+
+// Runs the pending runs, each row appended to sweep.csv as it finishes (a new sweep's files made
+// with its first row); nullopt when a stop came before any run finished: nothing was written.
+std::optional<Tally> run_pending(const SweepSettings& s, const SweepFiles& files, bool new_sweep,
+                                 std::span<const std::size_t> pending, unsigned jobs, Progress& progress) {
+  std::function<void()> create_files;
+  if (new_sweep) {
+    create_files = [&] {
+      master::write_file_atomically(files.manifest, files.manifest_text);
+      master::write_file_atomically(files.table, files.header + "\n");
+    };
+  }
+  TableAppender appender(files.table, progress, std::move(create_files));
+  run_workers(s, pending, jobs, appender, text::csv_fields(files.header).size());
+  if (!appender.error().empty()) throw std::runtime_error(appender.error());
+  if (appender.ran() == 0 && s.stop.stop_requested()) return std::nullopt;
+  appender.make_files();  // a shard without runs still gets its (empty) table
+  return Tally{appender.ran(), appender.failed()};
+}
+
+}  // namespace
+
+SweepReport run_sweep(const SweepSettings& s) {
+  if (!s.design) throw std::invalid_argument("sweep: no design");
+  if (!s.engine && !s.isolation) throw std::invalid_argument("sweep: no engine");
+  const auto start = Clock::now();
+  std::filesystem::create_directories(s.out_dir);
+  const SweepFiles files = sweep_files(s);
+
+  SweepReport report;
+  report.table = files.table;
+  report.design_runs = s.design->size();
+  report.shard_runs = s.shard.size_of(s.design->size());
+  const Resumed resumed = resume_existing(s, files);
+  report.already_done = resumed.done.size();
+  const std::vector<std::size_t> pending = pending_runs(s, resumed.done);
+  report.jobs = worker_count(s.jobs, pending.size());
 
   Progress progress(pending.size(), s.progress);
-  {
-    std::function<void()> create_files;
-    if (created_here) {
-      create_files = [&] {
-        master::write_file_atomically(manifest_file, manifest);
-        master::write_file_atomically(table_file, header + "\n");
-      };
-    }
-    TableAppender appender(table_file, progress, std::move(create_files));
-    std::atomic<std::size_t> next{0};
-    std::atomic<bool> abort{false};
-    std::mutex error_mutex;
-    std::exception_ptr engine_error;
-    {
-      const auto fail_sweep = [&](std::exception_ptr error) {
-        const std::lock_guard lock(error_mutex);
-        if (!engine_error) engine_error = std::move(error);
-        abort = true;
-      };
-      const auto engine_worker = [&] {
-        std::unique_ptr<RunEngine> engine;
-        try {
-          engine = s.engine();  // each worker its own engine (and FMU instances)
-        } catch (...) {
-          fail_sweep(std::current_exception());
-          return;
-        }
-        while (!abort && !s.stop.stop_requested()) {
-          const std::size_t i = next++;
-          if (i >= pending.size()) break;
-          appender.append(run_point(*engine, s, pending[i]));
-        }
-      };
-      const std::size_t fields = text::csv_fields(header).size();
-      const auto isolated_worker = [&] {
-        while (!abort && !s.stop.stop_requested()) {
-          const std::size_t i = next++;
-          if (i >= pending.size()) break;
-          const auto run_start = Clock::now();
-          ChildOutcome child;
-          try {
-            child = run_in_child(*s.isolation, pending[i], fields, s.stop);
-          } catch (...) {
-            fail_sweep(std::current_exception());
-            return;
-          }
-          const double wall = std::chrono::duration<double>(Clock::now() - run_start).count();
-          switch (child.kind) {
-            case ChildOutcome::Kind::row: appender.append_line(child.text, row_failed(child.text)); break;
-            case ChildOutcome::Kind::crashed: appender.append(failed_record(s, pending[i], child.text, wall)); break;
-            case ChildOutcome::Kind::setup_error:
-              fail_sweep(std::make_exception_ptr(std::runtime_error(child.text)));
-              return;
-            case ChildOutcome::Kind::interrupted: return;
-          }
-        }
-      };
-      // Declared after everything the workers use, so that it joins them before those go.
-      std::vector<std::jthread> workers;
-      for (unsigned w = 0; w < jobs && !pending.empty(); ++w) {
-        if (s.isolation) {
-          workers.emplace_back(isolated_worker);
-        } else {
-          workers.emplace_back(engine_worker);
-        }
-      }
-    }  // the jthreads join here
-    if (engine_error) std::rethrow_exception(engine_error);
-    if (!appender.error().empty()) throw std::runtime_error(appender.error());
-    // Stopped before any run finished: nothing to record, nothing written.
-    if (appender.ran() == 0 && s.stop.stop_requested()) {
-      progress.finish();
-      report.interrupted = true;
-      report.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
-      return report;
-    }
-    appender.make_files();  // a shard without runs still gets its (empty) table
-    report.ran = appender.ran();
-    report.failed = appender.failed();
-  }
+  const auto tally = run_pending(s, files, resumed.new_sweep, pending, report.jobs, progress);
   progress.finish();
+  if (!tally) {  // stopped before any run finished: nothing to record, nothing written
+    report.interrupted = true;
+    report.wall_seconds = seconds_since(start);
+    return report;
+  }
+  report.ran = tally->ran;
+  report.failed = tally->failed;
   report.interrupted = s.stop.stop_requested();
 
-  SweepTable table = read_sweep_table(table_file);
+  SweepTable table = read_sweep_table(files.table);
   report.complete = table.rows.size() == report.shard_runs;
-  write_sorted_table(table_file, header, std::move(table.rows));
-  report.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  write_sorted_table(files.table, files.header, std::move(table.rows));
+  report.wall_seconds = seconds_since(start);
   return report;
+}
+
+SweepDirectoryError::SweepDirectoryError(Kind kind, std::filesystem::path file)
+    : std::invalid_argument(directory_problem(kind, file, {})), kind_(kind), file_(std::move(file)) {}
+
+std::string describe(const SweepDirectoryError& error, const SweepOptionNames& names) {
+  return directory_problem(error.kind(), error.file(), names);
 }
 
 }  // namespace dualcap::sweep

@@ -18,23 +18,24 @@ inline constexpr std::int64_t kStepCountLimit = 10'000'000;
 inline constexpr double kAccuracyTableFinestStep = 0.25e-3;
 inline constexpr double kAccuracyTableCoarsestStep = 2e-3;
 
+// How the caller names what it checks: the library does not know a front end's flags.
 struct StepCheckNames {
-  std::string_view step = "--step";        // how the user named the step
-  std::string_view duration = "the run";   // ... and the run's length ("--stop - --start", "end_time")
-  std::string_view force = "--force";      // the flag that lifts the step-count limit
+  std::string_view step;      // how the user named the step ("--step", "run.step")
+  std::string_view duration;  // ... and the run's length ("the run from start to stop", "run.end_time")
+  std::string_view force;     // what lifts the step-count limit ("--force")
 };
 
 // std::invalid_argument when `step` > `duration` (> 0), or when duration / step exceeds
 // kStepCountLimit and `force` is false. Non-positive or non-finite values are left to the
 // CommunicationGrid's own checks.
-void check_step_fits_run(double duration, double step, bool force, const StepCheckNames& names = {});
+void check_step_fits_run(double duration, double step, bool force, const StepCheckNames& names);
 
 // A warning when `step` lies far outside the accuracy table's range (below a tenth of its finest
 // or above twice its coarsest step), for the capture model's commands; nullopt otherwise.
-[[nodiscard]] std::optional<std::string> step_accuracy_warning(double step, std::string_view step_name = "--step");
+[[nodiscard]] std::optional<std::string> step_accuracy_warning(double step, std::string_view step_name);
 
 // std::invalid_argument unless `interval` is a positive integer multiple of `step` (the rule of
-// simulate's --output-interval); `name` names the flag in the message.
-void check_output_interval(double interval, double step, std::string_view name = "--output-interval");
+// simulate's --output-interval); `name` names the interval in the message, as the caller calls it.
+void check_output_interval(double interval, double step, std::string_view name);
 
 }  // namespace dualcap::master

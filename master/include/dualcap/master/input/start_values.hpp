@@ -20,7 +20,7 @@ struct StartValue {
 // Boolean (true/false/1/0), Enumeration (an item name or value), String (verbatim); within
 // min/max where declared. Only parameters, inputs, and non-constant variables with
 // initial="exact"/"approx" can be set; outputs, calculated parameters, constants and the
-// independent variable cannot. Throws std::invalid_argument naming the variable and the value.
+// independent variable cannot. Throws SettingError (Setting::start_value, the variable's name).
 [[nodiscard]] StartValue make_start_value(const model::ModelDescription& model, std::string_view name,
                                           std::string_view text);
 

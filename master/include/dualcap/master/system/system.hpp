@@ -73,7 +73,7 @@ class System {
 
 // "NAME=VALUE" for a system: NAME is component.variable (a parameter, an unconnected input or a
 // variable with initial exact/approx, as for one FMU) or a system input/parameter connector.
-// Throws std::invalid_argument naming the variable and the value.
+// Throws SettingError (Setting::start_value, NAME).
 [[nodiscard]] SystemStartValue parse_system_start_value(const System& system, std::string_view assignment);
 
 }  // namespace dualcap::master

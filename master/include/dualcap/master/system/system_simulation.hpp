@@ -51,9 +51,9 @@ struct SystemSetup {
 class SystemSimulation final : public Simulation {
  public:
   // Instantiates every component (instance name = component name). `system` must outlive the
-  // simulation. Throws std::invalid_argument for an unknown recorded or refinement name, a
-  // refinement signal that is not Boolean, a refinement step that is not finite and > 0 or a
-  // unit that cannot change its step size; LoadError when an fmi2Instantiate fails.
+  // simulation. Throws SettingError for an unknown recorded or refinement name, a refinement
+  // signal that is not Boolean, a refinement step that is not finite and > 0 or a unit that
+  // cannot change its step size; LoadError when an fmi2Instantiate fails.
   SystemSimulation(const System& system, SystemSetup setup);
   SystemSimulation(const SystemSimulation&) = delete;
   SystemSimulation& operator=(const SystemSimulation&) = delete;
@@ -101,6 +101,16 @@ class SystemSimulation final : public Simulation {
     Write<fmi2::fmi2String> string_inputs;
   };
 
+  // Setup, in the constructor's order.
+  void instantiate_units(const InstanceOptions& options);
+  void override_start_values(std::vector<SystemStartValue> start_values);
+  void allocate_signal_table(std::span<const Port> recorded, std::span<const Port> refine);
+  [[nodiscard]] std::vector<std::vector<std::size_t>> reads_per_unit(std::span<const Port> recorded,
+                                                                     std::span<const Port> refine) const;
+  void allocate_unit_reads(std::size_t component, std::span<const std::size_t> reads);
+  void resolve_coupled_inputs();
+  void resolve_channels(std::span<const Port> recorded);
+  [[nodiscard]] Port source_of(const Port& port) const;  // a system output: the output driving it
   Slot slot_of(const Port& port);            // allocates a slot at setup
   [[nodiscard]] Slot find_slot(const Port& port) const;  // an existing one
   void set_inputs(Unit& unit);

@@ -5,11 +5,14 @@
 #pragma once
 
 #include <array>
+#include <filesystem>
 #include <functional>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "dualcap/controller/capture_sequence.hpp"
 #include "dualcap/plant/state.hpp"
@@ -61,8 +64,21 @@ struct EngineOptions {
   std::string system_file;  // fmu: the capture system (.ssp or .ssd); empty: the build's own
 };
 
-// Makes one engine per call (one per sweep worker). Throws std::invalid_argument when the kind
-// cannot be made here (e.g. the FMU engine without its system).
+// The FMU engine's capture system is not there; the CLI says which flags choose another.
+class MissingSystemError : public std::invalid_argument {
+ public:
+  explicit MissingSystemError(std::filesystem::path file)
+      : std::invalid_argument("FMU engine: no capture system at " + file.string() +
+                              " (build the target capture_ssp, or name another system file)"),
+        file_(std::move(file)) {}
+  [[nodiscard]] const std::filesystem::path& file() const noexcept { return file_; }
+
+ private:
+  std::filesystem::path file_;
+};
+
+// Makes one engine per call (one per sweep worker). Throws MissingSystemError for the FMU
+// engine without its system.
 using EngineFactory = std::function<std::unique_ptr<RunEngine>()>;
 [[nodiscard]] EngineFactory engine_factory(EngineKind kind, const EngineOptions& options = {});
 

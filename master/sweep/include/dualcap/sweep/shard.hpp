@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -17,7 +18,7 @@ struct Shard {
   [[nodiscard]] std::string text() const;                             // "K/N"
 };
 
-// "K/N" with 1 <= K <= N; std::invalid_argument naming the text otherwise.
-[[nodiscard]] Shard parse_shard(std::string_view text);
+// "K/N" with 1 <= K <= N; nullopt otherwise (the caller says which of its settings it was).
+[[nodiscard]] std::optional<Shard> parse_shard(std::string_view text);
 
 }  // namespace dualcap::sweep

@@ -12,8 +12,10 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <stop_token>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "dualcap/sweep/design.hpp"
@@ -58,7 +60,32 @@ struct SweepReport {
   double wall_seconds = 0.0;
 };
 
-// std::invalid_argument for bad settings or a directory that does not belong to this sweep;
+// A directory that cannot take this sweep: a table there already (and not resumed), or, when
+// resumed, a sweep.json missing, not ours or another sweep's. The error carries the kind and the
+// file; its text names the options in the library's words, and describe() in a front end's
+// (the CLI: --resume, --out, --set).
+class SweepDirectoryError : public std::invalid_argument {
+ public:
+  enum class Kind { table_exists, manifest_missing, manifest_foreign, manifest_differs };
+  SweepDirectoryError(Kind kind, std::filesystem::path file);
+  [[nodiscard]] Kind kind() const noexcept { return kind_; }
+  [[nodiscard]] const std::filesystem::path& file() const noexcept { return file_; }
+
+ private:
+  Kind kind_;
+  std::filesystem::path file_;
+};
+
+// How a front end names the options a SweepDirectoryError advises on.
+struct SweepOptionNames {
+  std::string_view resume = "resuming";  // finishes the sweep in the directory
+  std::string_view out = "output directory";
+  std::string_view set = "set values";   // the values every run starts from
+};
+
+[[nodiscard]] std::string describe(const SweepDirectoryError& error, const SweepOptionNames& names);
+
+// SweepDirectoryError, else std::invalid_argument for bad settings or a directory that does not belong to this sweep;
 // std::runtime_error for I/O errors and for an engine that cannot be made. A run that fails is
 // not an error: it is recorded as failed and the sweep carries on.
 [[nodiscard]] SweepReport run_sweep(const SweepSettings& settings);
