@@ -43,12 +43,19 @@ constexpr CommandSyntax kSyntax{
     "the master (SystemSimulation, Gauss-Seidel), (b) the physics libraries coupled in-process at\n"
     "the same step and ordering, (c) the monolithic reference (contact inside the ODE, the\n"
     "accuracy table's tolerance). Runs on past the outcome so every path simulates the same\n"
-    "interval. Reports the median wall time, the time per communication step, the real-time\n"
-    "factor, the ratios to (b) and (c), and the peak resident set size.",
+    "interval; (c) stops at 3.5 s, before Case 3's grasp (the closed contact inside its right-hand\n"
+    "side stalls the explicit solver at that tolerance). Reports the median wall time, the time per\n"
+    "communication step, the real-time factor, the per-step ratios to (b) and (c), and the peak\n"
+    "resident set size.",
     kFlags};
+
+// Case 3's hands close on the target from about 3.35 s (the grasp); with the contact inside the
+// right-hand side the reference's ERK at 1e-11 then stalls (ARK_TOO_MUCH_WORK near 3.75 s).
+constexpr double kReferenceEnd = 3.5;
 
 struct PathTiming {
   std::string name;
+  double sim_time = 0.0;
   std::vector<double> seconds;      // wall
   std::vector<double> cpu_seconds;  // this thread's CPU time: on a shared machine the wall time
                                     // also counts the time others held the core
@@ -128,11 +135,12 @@ int bench_main(std::span<const std::string_view> words) {
 
   struct Path {
     const char* name;
+    double sim_time;
     std::function<std::int64_t()> run;  // returns communication steps taken
   };
-  auto run_direct_path = [&](const direct::Scenario& s, direct::ContactCoupling coupling) {
+  auto run_direct_path = [&](const direct::Scenario& s, direct::ContactCoupling coupling, double end) {
     scenario::RunOptions options;
-    options.rules.end_time = sim_time;
+    options.rules.end_time = end;
     options.stop_when_decided = false;
     options.coupling = coupling;
     return scenario::run_direct(s, options).steps;
@@ -152,14 +160,17 @@ int bench_main(std::span<const std::string_view> words) {
   }
 
   std::vector<Path> paths;
-  if (fmu) paths.push_back({"(a) FMUs + master", [&] { return fmu->run(); }});
-  paths.push_back({"(b) in-process", [&] { return run_direct_path(base, direct::ContactCoupling::sampled); }});
-  paths.push_back(
-      {"(c) monolithic reference", [&] { return run_direct_path(reference, direct::ContactCoupling::continuous); }});
+  const double reference_time = std::min(sim_time, kReferenceEnd);
+  if (fmu) paths.push_back({"(a) FMUs + master", sim_time, [&] { return fmu->run(); }});
+  paths.push_back({"(b) in-process", sim_time,
+                   [&] { return run_direct_path(base, direct::ContactCoupling::sampled, sim_time); }});
+  paths.push_back({"(c) monolithic reference", reference_time, [&] {
+                     return run_direct_path(reference, direct::ContactCoupling::continuous, reference_time);
+                   }});
 
   std::vector<PathTiming> timings;
   for (const Path& p : paths) {
-    PathTiming t{p.name, {}, {}, 0};
+    PathTiming t{p.name, p.sim_time, {}, {}, 0};
     for (int i = 0; i < repeat; ++i) {
       const double cpu_start = thread_cpu_seconds();
       const auto start = std::chrono::steady_clock::now();
@@ -170,18 +181,23 @@ int bench_main(std::span<const std::string_view> words) {
     timings.push_back(std::move(t));
   }
 
-  const double direct_median = timings[fmu ? 1 : 0].median();
-  const double monolithic_median = timings.back().median();
-  std::printf("Case 3, %g s simulated, step %g s, median of %d runs\n\n", sim_time, step, repeat);
+  // Ratios per communication step: (c) covers a shorter interval when sim_time > kReferenceEnd.
+  const PathTiming& direct_timing = timings[fmu ? 1 : 0];
+  const double direct_step = direct_timing.median() / static_cast<double>(direct_timing.steps);
+  const double direct_cpu_step = direct_timing.cpu_median() / static_cast<double>(direct_timing.steps);
+  const double monolithic_step = timings.back().median() / static_cast<double>(timings.back().steps);
+  std::printf("Case 3, %g s simulated ((c) %g s), step %g s, median of %d runs\n\n", sim_time, reference_time,
+              step, repeat);
   std::printf("%-26s %11s %8s %12s %12s %10s %10s %12s %10s\n", "path", "median [s]", "steps", "per step",
               "real-time x", "ratio/(b)", "ratio/(c)", "CPU/step", "CPU/(b)");
-  const double direct_cpu = timings[fmu ? 1 : 0].cpu_median();
   for (const PathTiming& t : timings) {
     const double m = t.median();
     const double steps = static_cast<double>(t.steps);
+    const double per_step = m / steps;
+    const double cpu_per_step = t.cpu_median() / steps;
     std::printf("%-26s %11.4f %8lld %9.2f us %12.1f %10.3f %10.3f %9.2f us %10.3f\n", t.name.c_str(), m,
-                static_cast<long long>(t.steps), 1e6 * m / steps, sim_time / m, m / direct_median,
-                m / monolithic_median, 1e6 * t.cpu_median() / steps, t.cpu_median() / direct_cpu);
+                static_cast<long long>(t.steps), 1e6 * per_step, t.sim_time / m, per_step / direct_step,
+                per_step / monolithic_step, 1e6 * cpu_per_step, cpu_per_step / direct_cpu_step);
   }
   std::printf("\npeak RSS %.1f MiB\n", peak_rss_mib());
   return 0;
