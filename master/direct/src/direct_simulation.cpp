@@ -49,11 +49,13 @@ void DirectSimulation::sample() {
   const plant::PlantState& x = plant_.state();
   signals_.time = plant_.time();
   signals_.state = x;
-  plant_.model().evaluate(x.robot_q(), x.robot_qdot(), kin_);
+  // The plant's own evaluation at this state (its solver's last one, or a fresh one after a
+  // reset): the same bits as evaluating again, one model evaluation less per step.
+  const plant::RobotKinematics& kin = plant_.kinematics();
   const BodyState2 target = x.target();
-  evaluate_contacts(x, kin_, inputs_, signals_.contacts);
+  evaluate_contacts(x, kin, inputs_, signals_.contacts);
   for (int k = 0; k < plant::kArms; ++k) {
-    signals_.tips[k] = kin_.tips[k].pose_twist;
+    signals_.tips[k] = kin.tips[k].pose_twist;
     control_in_.in_contact[k] = signals_.contacts[k].in_contact;
   }
   signals_.base_distance = contact::target_base_distance(

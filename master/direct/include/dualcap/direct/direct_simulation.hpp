@@ -70,7 +70,6 @@ class DirectSimulation {
   plant::PlantIntegrator plant_;
   controller::CaptureController controller_;
   ContactLaw contact_law_{*this};
-  plant::RobotKinematics kin_;
   plant::PlantInputs inputs_;
   controller::ControllerInputs control_in_;
   StepSignals signals_;
