@@ -86,7 +86,7 @@ CaptureController::CaptureController(const plant::PlantParameters& plant,
     : model_(plant), params_(validated(params)), sequence_(params_.grasp) {}
 
 const ControllerOutputs& CaptureController::step(const ControllerInputs& in) {
-  model_.evaluate(in.q, in.qdot, kin_);
+  model_.evaluate_control(in.q, in.qdot, kin_);  // the tips and H's base rows: all it reads
   const BodyState2 base{in.q.head<2>(), in.q[2], in.qdot.head<2>(), in.qdot[2]};
   out_.relative = relative_motion(base, in.target);
   const std::array<Vec2, 2> tips{kin_.tips[0].pose_twist.position, kin_.tips[1].pose_twist.position};

@@ -14,8 +14,10 @@ using detail::Chain;
 namespace {
 
 // Link `link_index` of arm k into the upper triangle of H and into c (the sums of evaluate()).
-// A template so that the loops over the coordinates moving the link have fixed lengths.
-template <int link_index>
+// A template so that the loops over the coordinates moving the link have fixed lengths. Without
+// `full`, only the base rows of H (x, y, theta; the terms with a = 0 below) and no c: the
+// generalized Jacobian's inputs, each entry summed from the same terms in the same order.
+template <int link_index, bool full>
 void add_link(const Chain& chain, int k, const LinkParameters& link, RobotMatrix& h,
               RobotVector& c) {
   constexpr int moving = link_index + 2;  // theta, then joints 1 .. link_index + 1 of the arm
@@ -33,25 +35,29 @@ void add_link(const Chain& chain, int k, const LinkParameters& link, RobotMatrix
   }
   h(index::base_x, index::base_x) += m;
   h(index::base_y, index::base_y) += m;
-  c[index::base_x] += m * bias.x();
-  c[index::base_y] += m * bias.y();
+  if constexpr (full) {
+    c[index::base_x] += m * bias.x();
+    c[index::base_y] += m * bias.y();
+  }
   for (int a = 0; a < moving; ++a) {
     const int ca = coordinate[a];
     h(index::base_x, ca) -= m * lever[a].y();
     h(index::base_y, ca) += m * lever[a].x();
-    c[ca] += m * cross(lever[a], bias);
+    if constexpr (full) {
+      c[ca] += m * cross(lever[a], bias);
+    } else if (a > 0) {
+      continue;  // rows of the arm joints
+    }
     for (int b = a; b < moving; ++b) h(ca, coordinate[b]) += m * lever[a].dot(lever[b]) + link.inertia;
   }
 }
 
-}  // namespace
-
-RobotModel::RobotModel(const PlantParameters& params) : params_(params) { params_.validate(); }
-
-void RobotModel::evaluate(const RobotVector& q, const RobotVector& qdot,
-                          RobotKinematics& out) const {
-  Chain chain;
-  detail::evaluate_chain(params_, q, qdot, chain);
+// What evaluate() and evaluate_control() share: the chain, the base rows of H (all of H with
+// `full`), c with `full`, and the tips.
+template <bool full>
+void evaluate_model(const PlantParameters& params, const RobotVector& q, const RobotVector& qdot,
+                    detail::Chain& chain, RobotKinematics& out) {
+  detail::evaluate_chain(params, q, qdot, chain);
 
   // Eq. (1): H = sum m Jv^T Jv + I Jw^T Jw. The velocity terms are the generalized forces of the
   // bias accelerations, c = sum m Jv^T (Jdot_v qdot); planar bodies have no gyroscopic moment.
@@ -63,23 +69,28 @@ void RobotModel::evaluate(const RobotVector& q, const RobotVector& qdot,
   // arm only, which gives H its arrow structure (forward_dynamics relies on it).
   RobotMatrix& h = out.mass_matrix;
   RobotVector& c = out.velocity_terms;
-  h.setZero();
-  c.setZero();
-  h(index::base_x, index::base_x) = params_.base.mass;  // the base itself: Jv = [I2 0], Jw = e_theta
-  h(index::base_y, index::base_y) = params_.base.mass;
-  h(index::base_theta, index::base_theta) = params_.base.inertia;
+  if constexpr (full) {
+    h.setZero();
+    c.setZero();
+  } else {
+    h.topRows<3>().setZero();
+  }
+  h(index::base_x, index::base_x) = params.base.mass;  // the base itself: Jv = [I2 0], Jw = e_theta
+  h(index::base_y, index::base_y) = params.base.mass;
+  h(index::base_theta, index::base_theta) = params.base.inertia;
   for (int k = 0; k < kArms; ++k) {
-    add_link<0>(chain, k, params_.arms[k].links[0], h, c);
-    add_link<1>(chain, k, params_.arms[k].links[1], h, c);
-    add_link<2>(chain, k, params_.arms[k].links[2], h, c);
+    add_link<0, full>(chain, k, params.arms[k].links[0], h, c);
+    add_link<1, full>(chain, k, params.arms[k].links[1], h, c);
+    add_link<2, full>(chain, k, params.arms[k].links[2], h, c);
   }
   // Only the upper triangle was accumulated (coordinates ascend): mirror it, exactly symmetric.
-  for (int col = 0; col < kRobotDof; ++col) {
-    for (int row = col + 1; row < kRobotDof; ++row) h(row, col) = h(col, row);
+  constexpr int mirrored = full ? kRobotDof : 3;
+  for (int col = 0; col < mirrored; ++col) {
+    for (int row = col + 1; row < mirrored; ++row) h(row, col) = h(col, row);
   }
 
   for (int k = 0; k < kArms; ++k) {
-    const ArmChain& arm = chain.arms[k];
+    const detail::ArmChain& arm = chain.arms[k];
     const Vec2& tip = arm.joint[kLinksPerArm];
     TipKinematics& t = out.tips[k];
     t.jacobian.setZero();
@@ -96,8 +107,18 @@ void RobotModel::evaluate(const RobotVector& q, const RobotVector& qdot,
     t.pose_twist.velocity = t.jacobian.topRows<2>() * qdot;
     t.pose_twist.angular_velocity = arm.rate[kLinksPerArm - 1];
     t.bias_acceleration << arm.joint_bias[kLinksPerArm], 0.0;
-    out.joints[k] = arm.joint;
+    if constexpr (full) out.joints[k] = arm.joint;
   }
+}
+
+}  // namespace
+
+RobotModel::RobotModel(const PlantParameters& params) : params_(params) { params_.validate(); }
+
+void RobotModel::evaluate(const RobotVector& q, const RobotVector& qdot,
+                          RobotKinematics& out) const {
+  Chain chain;
+  evaluate_model<true>(params_, q, qdot, chain, out);
 
   const double cs = chain.cos_theta;
   const double sn = chain.sin_theta;
@@ -108,6 +129,12 @@ void RobotModel::evaluate(const RobotVector& q, const RobotVector& qdot,
     out.base_corners[i] = chain.base + Vec2{cs * corners[i].x() - sn * corners[i].y(),
                                             sn * corners[i].x() + cs * corners[i].y()};
   }
+}
+
+void RobotModel::evaluate_control(const RobotVector& q, const RobotVector& qdot,
+                                  RobotKinematics& out) const {
+  Chain chain;
+  evaluate_model<false>(params_, q, qdot, chain, out);
 }
 
 RobotVector RobotModel::forward_dynamics(const RobotKinematics& kin,

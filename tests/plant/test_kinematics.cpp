@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <random>
 #include <numbers>
 
 #include "dualcap/plant/robot_model.hpp"
@@ -120,6 +122,47 @@ TEST(Kinematics, TipTwistAndBiasAccelerationMatchFiniteDifferences) {
       EXPECT_EQ(kin.tips[k].bias_acceleration.z(), 0.0);  // angles are linear in q
       EXPECT_GT(a.norm(), 1e-2);  // a genuinely curved path, not a vacuous check
     }
+  }
+}
+
+// The controller's evaluation (RobotModel::evaluate_control) must give what it reads with the
+// same bits as the full one: the FMU path and the in-process path are compared bit for bit.
+TEST(Kinematics, ControlEvaluationMatchesTheFullOneBitForBit) {
+  const RobotModel model(PlantParameters::paper());
+  std::mt19937 random(14);
+  std::uniform_real_distribution<double> angle(-1.5, 1.5);
+  for (int trial = 0; trial < 200; ++trial) {
+    RobotVector q;
+    RobotVector qdot;
+    for (int i = 0; i < kRobotDof; ++i) {
+      q[i] = angle(random);
+      qdot[i] = angle(random);
+    }
+    RobotKinematics full;
+    RobotKinematics control;
+    control.mass_matrix.setConstant(7.0);  // whatever was there before
+    model.evaluate(q, qdot, full);
+    model.evaluate_control(q, qdot, control);
+    auto same = [](const auto& a, const auto& b) {
+      return std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
+    };
+    const Eigen::Matrix<double, 3, kRobotDof> full_rows = full.mass_matrix.topRows<3>();
+    const Eigen::Matrix<double, 3, kRobotDof> control_rows = control.mass_matrix.topRows<3>();
+    EXPECT_TRUE(same(full_rows, control_rows)) << "trial " << trial;
+    for (int k = 0; k < kArms; ++k) {
+      const TipKinematics& a = full.tips[k];
+      const TipKinematics& b = control.tips[k];
+      EXPECT_TRUE(same(a.jacobian, b.jacobian)) << "trial " << trial;
+      EXPECT_TRUE(same(a.bias_acceleration, b.bias_acceleration)) << "trial " << trial;
+      EXPECT_TRUE(same(a.pose_twist.position, b.pose_twist.position)) << "trial " << trial;
+      EXPECT_TRUE(same(a.pose_twist.velocity, b.pose_twist.velocity)) << "trial " << trial;
+      EXPECT_EQ(a.pose_twist.angle, b.pose_twist.angle);
+      EXPECT_EQ(a.pose_twist.angular_velocity, b.pose_twist.angular_velocity);
+    }
+    const GeneralizedJacobian gf = model.generalized_jacobian(full, qdot);
+    const GeneralizedJacobian gc = model.generalized_jacobian(control, qdot);
+    EXPECT_TRUE(same(gf.jstar, gc.jstar)) << "trial " << trial;
+    EXPECT_TRUE(same(gf.drift, gc.drift)) << "trial " << trial;
   }
 }
 

@@ -52,6 +52,11 @@ class RobotModel {
   const PlantParameters& parameters() const { return params_; }
 
   void evaluate(const RobotVector& q, const RobotVector& qdot, RobotKinematics& out) const;
+  // What generalized_jacobian() and a controller read, bit for bit as evaluate() gives them: the
+  // tips (pose, twist, jacobian, bias acceleration) and the base rows of H (rows 0-2, with the
+  // top-left 3x3 block symmetric). The arm rows of H, c, the joints and the base corners are
+  // left as they were.
+  void evaluate_control(const RobotVector& q, const RobotVector& qdot, RobotKinematics& out) const;
 
   // Eq. (1) solved for the robot accelerations: each arm block of H eliminated onto the base
   // (Schur complement, closed-form 3x3 inverses; robot_model.cpp).
