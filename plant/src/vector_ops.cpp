@@ -7,15 +7,27 @@
 namespace dualcap::plant::detail {
 namespace {
 
+// The plant's state vector, y = [q; qdot] of 12 coordinates: the loops below are instantiated
+// for this length too, fully unrolled and vectorized without the run-time trip count and alias
+// checks (the arithmetic per entry, and so every bit, is the same).
+constexpr sunindextype kPlantStateLength = 24;
+
 // SUNDIALS lets the result be one of the operands. The element-wise loops read entry j of
 // every operand before writing entry j of the result; linear_combination checks explicitly.
 
 // z = c x
+template <sunindextype length>  // 0: n given at run time
+void scale_n(realtype c, const realtype* xd, realtype* zd, sunindextype n = length) {
+  if constexpr (length > 0) n = length;
+  for (sunindextype j = 0; j < n; ++j) zd[j] = c * xd[j];
+}
 void scale(realtype c, N_Vector x, N_Vector z) {
   const sunindextype n = NV_LENGTH_S(z);
-  const realtype* xd = NV_DATA_S(x);
-  realtype* zd = NV_DATA_S(z);
-  for (sunindextype j = 0; j < n; ++j) zd[j] = c * xd[j];
+  if (n == kPlantStateLength) {
+    scale_n<kPlantStateLength>(c, NV_DATA_S(x), NV_DATA_S(z));
+  } else {
+    scale_n<0>(c, NV_DATA_S(x), NV_DATA_S(z), n);
+  }
 }
 
 // z = a x + b y. SUNDIALS factors equal and opposite coefficients out, a (x + y) and
@@ -33,6 +45,21 @@ void linear_sum(realtype a, N_Vector x, realtype b, N_Vector y, N_Vector z) {
     for (sunindextype j = 0; j < n; ++j) zd[j] = a * (xd[j] - yd[j]);
   } else {
     for (sunindextype j = 0; j < n; ++j) zd[j] = a * xd[j] + b * yd[j];
+  }
+}
+
+// z = sum_i c_i X_i operand by operand, z not among X_1 ... X_{nvec-1}; `length` fixed, or
+// 0 for n given at run time.
+template <sunindextype length>
+void combine_operands(int nvec, const realtype* c, N_Vector* x, realtype* zd,
+                      sunindextype n = length) {
+  if constexpr (length > 0) n = length;
+  const realtype* x0 = NV_DATA_S(x[0]);
+  for (sunindextype j = 0; j < n; ++j) zd[j] = c[0] * x0[j];
+  for (int i = 1; i < nvec; ++i) {
+    const realtype ci = c[i];
+    const realtype* xi = NV_DATA_S(x[i]);
+    for (sunindextype j = 0; j < n; ++j) zd[j] += ci * xi[j];
   }
 }
 
@@ -54,12 +81,10 @@ int linear_combination(int nvec, realtype* c, N_Vector* x, N_Vector z) {
     return 0;
   }
   // Operand by operand (contiguous, vectorizable): the same sums in the same order per entry.
-  const realtype* x0 = NV_DATA_S(x[0]);
-  for (sunindextype j = 0; j < n; ++j) zd[j] = c[0] * x0[j];
-  for (int i = 1; i < nvec; ++i) {
-    const realtype ci = c[i];
-    const realtype* xi = NV_DATA_S(x[i]);
-    for (sunindextype j = 0; j < n; ++j) zd[j] += ci * xi[j];
+  if (n == kPlantStateLength) {
+    combine_operands<kPlantStateLength>(nvec, c, x, zd);
+  } else {
+    combine_operands<0>(nvec, c, x, zd, n);
   }
   return 0;
 }
