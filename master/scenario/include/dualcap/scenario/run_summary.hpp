@@ -38,7 +38,8 @@ struct RunSummary {
 class RunSummarizer {
  public:
   RunSummarizer(const OutcomeRules& rules, const OutcomeModel& model) : monitor_(rules, model) {}
-  // Returns true once the outcome is decided.
+  // Returns true once the outcome is decided. Throws std::runtime_error naming the signal and
+  // the time when one is not finite.
   bool update(const RunSignals& s);
   // Closes the run at its last point (undecided -> escape by time-out) and returns the summary.
   const RunSummary& finish();
