@@ -59,21 +59,30 @@ RunSummary run(Simulation& simulation, const RunSettings& settings, std::span<Ob
       last_output = time;
       ++summary.output_points;
     };
+    const auto stop_requested = [&] {
+      for (const auto* observer : observers) {
+        if (observer->stop_requested()) return true;
+      }
+      return false;
+    };
     record(grid.start());
-    for (std::int64_t n = 1; n <= grid.steps(); ++n) {
+    if (stop_requested()) summary.end = RunEnd::Stopped;
+    for (std::int64_t n = 1; n <= grid.steps() && summary.end != RunEnd::Stopped; ++n) {
       const double from = grid.time(n - 1);
       const double to = grid.time(n);
       simulation.step(from, to - from);
       summary.steps = n;
-      if (n % every == 0 || n == grid.steps()) record(to);
+      if (n % every != 0 && n != grid.steps()) continue;
+      record(to);
+      if (stop_requested() && n != grid.steps()) summary.end = RunEnd::Stopped;
     }
     simulation.terminate();
   } catch (...) {
     notify_end(observers, last_output);
     throw;
   }
-  for (auto* observer : observers) observer->on_end(grid.stop(), RunEnd::Completed);
-  summary.end_time = grid.stop();
+  for (auto* observer : observers) observer->on_end(last_output, summary.end);
+  summary.end_time = last_output;
   return summary;
 }
 

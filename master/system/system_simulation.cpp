@@ -7,7 +7,7 @@
 #include <utility>
 #include <variant>
 
-#include "dualcap/master/algorithm/communication_grid.hpp"
+#include "dualcap/master/algorithm/sub_steps.hpp"
 #include "dualcap/master/input/setting_error.hpp"
 #include "dualcap/master/model/value_text.hpp"
 
@@ -395,18 +395,10 @@ void SystemSimulation::communication_step(double time, double step_size) {
 
 void SystemSimulation::step(double time, double step_size) {
   if (refine_step_ > 0.0 && refinement_active()) {
-    // Sub-steps of equal length; the points are computed from `time`, so they do not drift and
-    // the last one is the end of the communication step exactly.
-    const double parts = std::ceil(step_size / refine_step_ - CommunicationGrid::kGridTolerance);
-    const auto count = static_cast<std::int64_t>(std::max(1.0, parts));
-    double from = time;
-    for (std::int64_t k = 1; k <= count; ++k) {
-      const double to = k == count ? time + step_size : time + step_size * static_cast<double>(k) / static_cast<double>(count);
-      communication_step(from, to - from);
-      from = to;
-    }
+    const SubSteps sub_steps(time, step_size, refine_step_);
+    sub_steps.for_each([this](double from, double size) { communication_step(from, size); });
     ++refined_steps_;
-    sub_steps_ += count;
+    sub_steps_ += sub_steps.count();
     return;
   }
   communication_step(time, step_size);

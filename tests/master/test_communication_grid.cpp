@@ -1,13 +1,16 @@
 // Communication points t0 + n h without drift, the last step on the stop time, output points,
-// and what observers see when a run fails.
+// what observers see when a run fails or when one of them ends it, and the sub-steps of a
+// refined step.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "dualcap/master/algorithm/communication_grid.hpp"
 #include "dualcap/master/algorithm/simulation.hpp"
+#include "dualcap/master/algorithm/sub_steps.hpp"
 #include "dualcap/master/observer/recorder.hpp"
 #include "support/expect_error.hpp"
 
@@ -137,6 +140,74 @@ TEST(Run, ObserversAreToldWhenARunFails) {
   ASSERT_EQ(recorder.times().size(), 6u);  // 0 .. 0.5; the step from 0.5 failed
   EXPECT_NEAR(recorder.times().back(), 0.5, 1e-12);
   EXPECT_FALSE(probe.terminated);
+}
+
+// Asks for the end once the probe's clock has reached `at`.
+class StopAt final : public Observer {
+ public:
+  explicit StopAt(double at) : at_(at) {}
+  void on_start(std::span<const Channel>) override {}
+  void on_step(double, const Sample& sample) override { stop_ = sample.number(0) >= at_ - 1e-12; }
+  void on_end(double time, RunEnd how) override {
+    end_time = time;
+    end = how;
+  }
+  bool stop_requested() const noexcept override { return stop_; }
+  double end_time = -1.0;
+  RunEnd end = RunEnd::Failed;
+
+ private:
+  double at_;
+  bool stop_ = false;
+};
+
+TEST(Run, AnObserverEndsTheRunAtTheOutputPointItAsksAt) {
+  ProbeSimulation probe(true);
+  Recorder recorder;
+  StopAt stop(0.3);
+  Observer* observers[] = {&recorder, &stop};
+  const auto summary = run(probe, RunSettings{0.0, 1.0, 0.1, std::nullopt}, observers);
+  EXPECT_EQ(summary.steps, 3);
+  EXPECT_EQ(summary.end, RunEnd::Stopped);
+  EXPECT_NEAR(summary.end_time, 0.3, 1e-12);
+  EXPECT_EQ(probe.sizes.size(), 3u);  // no step after the one it asked at
+  EXPECT_TRUE(probe.terminated);
+  EXPECT_EQ(recorder.end(), RunEnd::Stopped);  // every observer is told, with the last point
+  EXPECT_NEAR(stop.end_time, 0.3, 1e-12);
+  ASSERT_EQ(recorder.times().size(), 4u);
+  EXPECT_NEAR(recorder.times().back(), 0.3, 1e-12);
+}
+
+TEST(Run, AStopAskedAtTheStartTakesNoStepAndOneAtTheStopTimeIsACompletedRun) {
+  ProbeSimulation at_start(true);
+  StopAt now(0.0);
+  Observer* first[] = {&now};
+  const auto a = run(at_start, RunSettings{0.0, 1.0, 0.1, std::nullopt}, first);
+  EXPECT_EQ(a.steps, 0);
+  EXPECT_EQ(a.end, RunEnd::Stopped);
+  EXPECT_TRUE(at_start.sizes.empty());
+
+  ProbeSimulation at_end(true);
+  StopAt last(1.0);
+  Observer* second[] = {&last};
+  const auto b = run(at_end, RunSettings{0.0, 1.0, 0.1, std::nullopt}, second);
+  EXPECT_EQ(b.steps, 10);
+  EXPECT_EQ(b.end, RunEnd::Completed);
+  EXPECT_EQ(last.end, RunEnd::Completed);
+}
+
+TEST(SubSteps, CutAStepIntoEqualPartsOfAtMostTheFineStepEndingOnItsEnd) {
+  const SubSteps cut(0.3, 0.1, 0.03);
+  EXPECT_EQ(cut.count(), 4);  // ceil(0.1 / 0.03)
+  std::vector<std::pair<double, double>> steps;
+  cut.for_each([&](double from, double size) { steps.emplace_back(from, size); });
+  ASSERT_EQ(steps.size(), 4u);
+  EXPECT_EQ(steps.front().first, 0.3);
+  for (std::size_t k = 1; k < steps.size(); ++k) EXPECT_EQ(steps[k].first, steps[k - 1].first + steps[k - 1].second);
+  EXPECT_EQ(steps.back().first + steps.back().second, 0.3 + 0.1);  // the step's end, to the bit
+  EXPECT_NEAR(steps[1].second, 0.025, 1e-15);
+  EXPECT_EQ(SubSteps(0.0, 1e-3, 1e-4).count(), 10);  // a divisor within the grid's tolerance
+  EXPECT_EQ(SubSteps(0.0, 1e-3, 1e-2).count(), 1);   // a step already finer is one sub-step
 }
 
 }  // namespace

@@ -41,9 +41,9 @@ TEST(DirectCase3, FirstContactComesWhenTheGapIsClosedAtVh) {
   RunOptions options;
   options.rules.end_time = 0.5;
   double first_contact = -1.0;
-  run_direct(scenario, options, [&](const direct::StepSignals& s) {
-    if (first_contact < 0 && (s.contacts[0].in_contact || s.contacts[1].in_contact)) {
-      first_contact = s.time;
+  run_direct(scenario, options, [&](const CapturePoint& p) {
+    if (first_contact < 0 && (p.signals.outcome.in_contact[0] || p.signals.outcome.in_contact[1])) {
+      first_contact = p.signals.outcome.time;
     }
   });
   EXPECT_NEAR(first_contact, 0.181, 0.01);
@@ -62,15 +62,15 @@ TEST(DirectCase3, ContactForcesAreInternalSoTotalMomentumIsConserved) {
   Totals start{};
   double max_linear = 0.0, max_angular = 0.0;
   int contact_steps = 0;
-  run_direct(scenario, options, [&](const direct::StepSignals& s) {
-    const Totals m = total_momentum(model, s.state);
+  run_direct(scenario, options, [&](const CapturePoint& p) {
+    const Totals m = total_momentum(model, p.state);
     if (first) {
       start = m;
       first = false;
     }
     max_linear = std::max(max_linear, (m.linear - start.linear).norm());
     max_angular = std::max(max_angular, std::abs(m.angular - start.angular));
-    contact_steps += s.contacts[0].in_contact || s.contacts[1].in_contact;
+    contact_steps += p.signals.outcome.in_contact[0] || p.signals.outcome.in_contact[1];
   });
   ASSERT_GT(contact_steps, 10);
   const double target_scale = 3.55 * 0.25;  // kg m/s: momentum the impacts exchange

@@ -1,6 +1,6 @@
-// The FMU engine (three FMUs through the master's system) against the in-process engine: the
-// same points, the same outcomes, the same trajectories to round-off (also from an off-centre
-// target); what the FMUs cannot do is refused rather than silently ignored.
+// The FMU engine (three FMUs through the master's system) against the in-process engine: the same
+// points, outcomes and trajectories bit for bit (also from an off-centre target, and with steps
+// refined in contact); what the FMUs cannot do is refused rather than silently ignored.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -27,9 +27,10 @@ class Record final : public RunObserver {
   std::vector<TrajectoryRow> rows;
 };
 
-// Runs `spec` on both engines and compares the summaries and every recorded point (states,
-// normal forces, a tip position) to `tolerance`.
-scenario::RunSummary expect_engines_agree(const RunSpec& spec, double tolerance) {
+// Runs `spec` on both engines and compares the summaries and every recorded point (states, normal
+// forces, a tip position) bit for bit: the same loop steps the same libraries with the same inputs
+// in the same order, whether through the FMUs or in-process.
+scenario::RunSummary expect_engines_agree(const RunSpec& spec) {
   Record fmu_points, direct_points;
   FmuEngine fmu(default_capture_system());
   DirectEngine direct;
@@ -39,22 +40,21 @@ scenario::RunSummary expect_engines_agree(const RunSpec& spec, double tolerance)
   EXPECT_EQ(a.verdict.reason, b.verdict.reason);
   EXPECT_EQ(a.steps, b.steps);
   EXPECT_EQ(a.impacts, b.impacts);
-  EXPECT_NEAR(a.final_target_spin, b.final_target_spin, 1e-9);
-  EXPECT_NEAR(a.final_base_spin, b.final_base_spin, 1e-9);
-  EXPECT_NEAR(a.max_normal_force, b.max_normal_force, 1e-9);
+  EXPECT_EQ(a.final_target_spin, b.final_target_spin);
+  EXPECT_EQ(a.final_base_spin, b.final_base_spin);
+  EXPECT_EQ(a.max_normal_force, b.max_normal_force);
   EXPECT_EQ(fmu_points.rows.size(), direct_points.rows.size());
-  double worst = 0.0;
+  std::size_t differing = 0;
   for (std::size_t i = 0; i < std::min(fmu_points.rows.size(), direct_points.rows.size()); ++i) {
     const auto& x = fmu_points.rows[i];
     const auto& y = direct_points.rows[i];
     EXPECT_EQ(x.time, y.time);
     EXPECT_EQ(x.in_contact, y.in_contact) << "t = " << x.time;
     EXPECT_EQ(x.phase, y.phase) << "t = " << x.time;
-    worst = std::max({worst, (x.state.q - y.state.q).cwiseAbs().maxCoeff(), (x.state.qdot - y.state.qdot).cwiseAbs().maxCoeff(),
-                      std::abs(x.normal_force[0] - y.normal_force[0]), std::abs(x.normal_force[1] - y.normal_force[1]),
-                      (x.joints[0][3] - y.joints[0][3]).norm()});
+    differing += x.state.q != y.state.q || x.state.qdot != y.state.qdot || x.normal_force != y.normal_force ||
+                 x.joints[0][3] != y.joints[0][3];
   }
-  EXPECT_LT(worst, tolerance);
+  EXPECT_EQ(differing, 0u) << "points whose state, forces or tip differ";
   return a;
 }
 
@@ -64,7 +64,7 @@ TEST(FmuEngine, AgreesWithTheInProcessEngineThroughTheImpacts) {
   RunSpec spec = RunSpec::paper_case(*scenario::paper_case(3));
   spec.options.stop_when_decided = false;
   spec.options.rules.end_time = 1.0;  // the first impacts and their aftermath
-  const auto a = expect_engines_agree(spec, 1e-9);
+  const auto a = expect_engines_agree(spec);
   // The run went through contact: the comparison covers the impacts.
   EXPECT_GE(a.impacts[0] + a.impacts[1], 2);
 }
@@ -75,8 +75,7 @@ TEST(FmuEngine, AgreesOnAnOffCentreStartThroughRepeatedImpacts) {
   RunSpec spec = RunSpec::paper_case(*scenario::paper_case(3));
   spec.scenario.initial.target_offset = Vec2(0.01, 0.0);
   spec.options.rules.end_time = 4.0;
-  // Round-off differences (parameters passed as text) grow through six impacts: 2e-9 at 3.2 s.
-  const auto a = expect_engines_agree(spec, 1e-8);
+  const auto a = expect_engines_agree(spec);
   EXPECT_GE(a.impacts[0], 2);
   EXPECT_GE(a.impacts[1], 2);
 }
@@ -95,20 +94,31 @@ TEST(FmuEngine, ASweepGivesTheInProcessOutcomes) {
     ASSERT_EQ(x.size(), header.size());
     for (std::size_t c = 0; c < header.size(); ++c) {
       if (header[c] == "wall_time") continue;
-      if (header[c] == "max_normal_force" || header[c].starts_with("final_")) {
-        EXPECT_NEAR(std::stod(x[c]), std::stod(y[c]), 1e-9) << header[c] << " of run " << x[0];
-      } else {
-        EXPECT_EQ(x[c], y[c]) << header[c] << " of run " << x[0];  // outcome, reason, times, impacts
-      }
+      EXPECT_EQ(x[c], y[c]) << header[c] << " of run " << x[0];  // every figure, to the last digit
     }
   }
 }
 
+// run.contact_step: the system's StepRefinement on the contact flags and the in-process engine's
+// sub-steps are one refinement (master::SubSteps, on the flags last reported).
+TEST(FmuEngine, AgreesWithTheInProcessEngineWhenStepsAreRefinedInContact) {
+  RunSpec spec = RunSpec::paper_case(*scenario::paper_case(3));
+  spec.options.stop_when_decided = false;
+  spec.options.rules.end_time = 0.4;  // the first impacts
+  spec.scenario.contact_step = 1e-4;
+  const auto refined = expect_engines_agree(spec);
+  EXPECT_GE(refined.impacts[0] + refined.impacts[1], 2);
+  spec.scenario.contact_step = 0.0;
+  Record coarse;
+  (void)DirectEngine().run(spec, &coarse);
+  EXPECT_NE(coarse.signals.back().target_spin, refined.final_target_spin);  // the refinement acted
+}
+
 TEST(FmuEngine, RefusesWhatTheFmusDoNotOffer) {
   FmuEngine fmu(default_capture_system());
-  RunSpec refined;
-  refined.scenario.contact_step = 1e-4;
-  EXPECT_THROW((void)fmu.run(refined), std::invalid_argument);
+  RunSpec continuous;
+  continuous.options.coupling = direct::ContactCoupling::continuous;
+  EXPECT_THROW((void)fmu.run(continuous), std::invalid_argument);
   RunSpec invalid;
   invalid.scenario.contact.stiffness = -1.0;
   EXPECT_THROW((void)fmu.run(invalid), std::invalid_argument);

@@ -1,5 +1,5 @@
 // The capture system from build/capture.ssp: its stepping order, the command of the issue's
-// "done when", and its trajectory against the in-process library loop (master/direct), which
+// "done when", and its trajectory against the in-process engine (master/direct) in the same loop, which
 // couples the same libraries with the same sample-and-hold and the same order. Skipped until
 // the three FMUs and the archive are built (target capture_ssp).
 #include <gtest/gtest.h>
@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "dualcap/direct/direct_simulation.hpp"
+#include "dualcap/direct/in_process_simulation.hpp"
 #include "dualcap/master/model/value_text.hpp"
 #include "dualcap/master/observer/recorder.hpp"
 #include "dualcap/master/ssp/system_package.hpp"
@@ -21,13 +21,10 @@
 namespace dualcap::master::testing {
 namespace {
 
-// Largest |co-simulation - library loop| over every state channel (m, rad, m/s, rad/s) in the
-// first 0.5 s of Case 3. Measured: 0 (bit-identical; also over 10 s), since both paths call the
-// same libraries with the same inputs in the same order. The bound leaves room for a last-bit
-// difference between the FMU's step end t_n + h and the loop's t0 + (n+1) h, amplified over 500
-// steps; a wrong order or hold shows at 1e-3 and more (Jacobi, one step of delay: 0.85 rad/s).
-constexpr double kCaptureTolerance = 1e-12;
-
+// Largest |co-simulation - in-process engine| over every state channel (m, rad, m/s, rad/s) in
+// the first 0.5 s of Case 3: 0, bit for bit, since both engines call the same libraries with the
+// same inputs in the same order and reach the same step ends through the same loop. A wrong order
+// or hold shows at 1e-3 and more (Jacobi, one step of delay: 0.85 rad/s).
 bool capture_built() { return std::filesystem::is_regular_file(CAPTURE_SSP); }
 
 #define REQUIRE_CAPTURE_SSP()                                                                     \
@@ -78,49 +75,41 @@ TEST_F(CaptureSystem, SimulateTenSecondsFromTheArchive) {
   EXPECT_NE(csv.rfind("\n10,"), std::string::npos) << "the last row is the stop time exactly";
 }
 
-// Channel name -> index into PlantState q (or qdot for the rates).
-struct StateChannel {
-  const char* name;
-  int index;
-  bool rate;
-};
-constexpr StateChannel kStateChannels[] = {
-    {"plant.base.x", 0, false},      {"plant.base.y", 1, false},      {"plant.base.theta", 2, false},
-    {"plant.arm1.q[1]", 3, false},   {"plant.arm1.q[2]", 4, false},   {"plant.arm1.q[3]", 5, false},
-    {"plant.arm2.q[1]", 6, false},   {"plant.arm2.q[2]", 7, false},   {"plant.arm2.q[3]", 8, false},
-    {"plant.target.x", 9, false},    {"plant.target.y", 10, false},   {"plant.target.theta", 11, false},
-    {"plant.base.vx", 0, true},      {"plant.base.vy", 1, true},      {"plant.base.omega", 2, true},
-    {"plant.arm1.qd[1]", 3, true},   {"plant.arm1.qd[2]", 4, true},   {"plant.arm1.qd[3]", 5, true},
-    {"plant.arm2.qd[1]", 6, true},   {"plant.arm2.qd[2]", 7, true},   {"plant.arm2.qd[3]", 8, true},
-    {"plant.target.vx", 9, true},    {"plant.target.vy", 10, true},   {"plant.target.omega", 11, true},
-};
+// The plant's positions and rates: the first 24 capture channels.
+constexpr std::size_t kStateChannels = 2 * plant::kPlantDof;
 
 struct Deviation {
   double largest = 0.0;  // max over time and channels of |cosim - direct|
   std::string where;
 };
 
+// Both engines through the master's one loop, each with a Recorder of the state channels.
 Deviation deviation_from_direct(const System& system, CouplingAlgorithm algorithm, double stop) {
+  const RunSettings settings{0.0, stop, 1e-3, std::nullopt};
   SystemSetup setup;
   setup.algorithm = algorithm;
-  for (const auto& c : kStateChannels) setup.recorded.emplace_back(c.name);
+  for (std::size_t i = 0; i < kStateChannels; ++i) setup.recorded.emplace_back(direct::capture_channel(i).name);
   SystemSimulation simulation(system, setup);
-  Recorder recorder;
-  Observer* observers[] = {&recorder};
-  (void)run(simulation, RunSettings{0.0, stop, 1e-3, std::nullopt}, observers);
+  Recorder cosimulation;
+  Observer* observers[] = {&cosimulation};
+  (void)run(simulation, settings, observers);
 
-  direct::DirectSimulation direct(direct::Scenario::paper(65.0, 7.0, 0.25));
+  direct::InProcessSimulation in_process(direct::Scenario::paper(65.0, 7.0, 0.25));
+  Recorder direct;
+  observers[0] = &direct;
+  (void)run(in_process, settings, observers);
+
+  EXPECT_EQ(direct.times(), cosimulation.times());
   Deviation d;
-  for (std::size_t n = 0; n < recorder.times().size(); ++n) {
-    if (n > 0 && !direct.step().ok) throw std::runtime_error("the direct path failed");
-    const auto& state = direct.signals().state;
-    EXPECT_NEAR(direct.time(), recorder.times()[n], 1e-12);
-    for (const auto& c : kStateChannels) {
-      const double expected = c.rate ? state.qdot[c.index] : state.q[c.index];
-      const double difference = std::abs(recorder.numbers(c.name)[n] - expected);
+  for (std::size_t i = 0; i < kStateChannels; ++i) {
+    const std::string_view name = direct::capture_channel(i).name;
+    const auto& expected = direct.numbers(name);
+    const auto& got = cosimulation.numbers(name);
+    for (std::size_t n = 0; n < std::min(expected.size(), got.size()); ++n) {
+      const double difference = std::abs(got[n] - expected[n]);
       if (difference > d.largest) {
         d.largest = difference;
-        d.where = std::string(c.name) + " at t = " + std::to_string(recorder.times()[n]);
+        d.where = std::string(name) + " at t = " + std::to_string(cosimulation.times()[n]);
       }
     }
   }
@@ -132,7 +121,7 @@ TEST_F(CaptureSystem, SameTrajectoryAsTheInProcessLibraryLoop) {
   // 0.5 s of Case 3 covers the approach and the first impacts (contact at about 0.23 s).
   const Deviation gauss_seidel = deviation_from_direct(system(), CouplingAlgorithm::GaussSeidel, 0.5);
   RecordProperty("max_deviation_gauss_seidel", model::to_text(gauss_seidel.largest));
-  EXPECT_LT(gauss_seidel.largest, kCaptureTolerance) << gauss_seidel.where;
+  EXPECT_EQ(gauss_seidel.largest, 0.0) << gauss_seidel.where;
   // Jacobi delays the wrenches and torques by one more step: far from the library loop.
   const Deviation jacobi = deviation_from_direct(system(), CouplingAlgorithm::Jacobi, 0.5);
   RecordProperty("max_deviation_jacobi", model::to_text(jacobi.largest) + " (" + jacobi.where + ")");

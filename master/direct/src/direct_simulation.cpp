@@ -1,7 +1,5 @@
 #include "dualcap/direct/direct_simulation.hpp"
 
-#include <cmath>
-
 namespace dualcap::direct {
 
 namespace {
@@ -16,9 +14,7 @@ DirectSimulation::DirectSimulation(const Scenario& scenario, ContactCoupling cou
       base_(scenario.base_geometry()),
       plant_(scenario.plant, scenario.integrator),
       controller_(scenario.plant, scenario.control) {
-  tick_ = scenario_.contact_step > 0.0 ? scenario_.contact_step : scenario_.communication_step;
-  ticks_per_step_ = std::llround(scenario_.communication_step / tick_);
-  plant_.reset(start_time_, scenario_.initial_state());
+  plant_.reset(0.0, scenario_.initial_state());
   if (coupling == ContactCoupling::continuous) plant_.set_state_dependent_inputs(&contact_law_);
   sample();
 }
@@ -70,18 +66,10 @@ void DirectSimulation::sample() {
   inputs_.joint_torque = signals_.control.joint_torque;
 }
 
-plant::AdvanceResult DirectSimulation::step() {
+plant::AdvanceResult DirectSimulation::advance(double to) {
   plant_.set_inputs(inputs_);
-  const bool in_contact = signals_.contacts[0].in_contact || signals_.contacts[1].in_contact;
-  const std::int64_t ticks = in_contact ? 1 : ticks_per_step_;
-  // Communication points as t0 + k tick: no drift from summing steps.
-  const double end = start_time_ + static_cast<double>(ticks_ + ticks) * tick_;
-  plant::AdvanceResult result = plant_.advance(end);
-  if (result.ok) {
-    ticks_ += ticks;
-    ++steps_;
-    sample();
-  }
+  plant::AdvanceResult result = plant_.advance(to);
+  if (result.ok) sample();
   return result;
 }
 

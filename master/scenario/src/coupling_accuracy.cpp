@@ -17,14 +17,14 @@ CouplingMetrics measure(const direct::Scenario& scenario, direct::ContactCouplin
   options.coupling = coupling;
   CouplingMetrics m;
   bool touched = false, after_first = false;
-  run_direct(scenario, options, [&](const direct::StepSignals& s) {
-    const bool a = s.contacts[0].in_contact, b = s.contacts[1].in_contact;
-    if (a && b && !m.capture_time) m.capture_time = s.time;
+  run_direct(scenario, options, [&](const CapturePoint& p) {
+    const bool a = p.signals.outcome.in_contact[0], b = p.signals.outcome.in_contact[1];
+    if (a && b && !m.capture_time) m.capture_time = p.signals.outcome.time;
     if (a || b) touched = true;
     if (touched && !a && !b && !after_first) {
       after_first = true;
-      m.target_velocity = s.state.target().velocity;
-      m.target_spin = s.state.target().angular_velocity;
+      m.target_velocity = p.state.target().velocity;
+      m.target_spin = p.state.target().angular_velocity;
     }
   });
   if (!after_first) {

@@ -270,7 +270,7 @@ void add_contact_rows(Rows& rows) {
 
 void add_run_rows(Rows& rows) {
   rows.run("run.step", "s", "communication step", [](auto& s) -> auto& { return s.scenario.communication_step; });
-  rows.run("run.contact_step", "s", "> 0: finer communication step while a hand is in contact (in-process engine)",
+  rows.run("run.contact_step", "s", "> 0: sub-steps of at most this length while a hand is in contact (both engines)",
            [](auto& s) -> auto& { return s.scenario.contact_step; });
   rows.run("run.end_time", "s", "no capture by then: escape (docs/MODEL.md §5)",
            [](auto& s) -> auto& { return s.options.rules.end_time; });

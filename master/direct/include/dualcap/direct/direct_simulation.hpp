@@ -5,7 +5,6 @@
 #pragma once
 
 #include <array>
-#include <cstdint>
 
 #include "dualcap/direct/scenario.hpp"
 
@@ -38,12 +37,11 @@ class DirectSimulation {
   // Signals at the current communication point (contact and controller already sampled).
   const StepSignals& signals() const { return signals_; }
   double time() const { return signals_.time; }
-  std::int64_t steps_taken() const { return steps_; }
 
-  // One communication step t_n -> t_{n+1}, of communication_step, or of contact_step while a
-  // hand is in contact. Points are t_0 + k * tick on an integer tick count (no drift), with
-  // tick = contact_step if set, else communication_step. On failure the simulation stays at t_n.
-  plant::AdvanceResult step();
+  // Integrates the plant to `to` with the contact and controller outputs of the current point
+  // held, then samples them at the new point. The step's length and any refinement are the
+  // caller's (InProcessSimulation). On failure the signals stay those of the current point.
+  plant::AdvanceResult advance(double to);
 
  private:
   void sample();  // contact + controller at the plant's current state
@@ -73,11 +71,6 @@ class DirectSimulation {
   plant::PlantInputs inputs_;
   controller::ControllerInputs control_in_;
   StepSignals signals_;
-  double start_time_ = 0.0;
-  double tick_ = 0.0;                 // s, the finest communication step
-  std::int64_t ticks_per_step_ = 1;   // communication_step / tick_
-  std::int64_t ticks_ = 0;
-  std::int64_t steps_ = 0;
 };
 
 }  // namespace dualcap::direct

@@ -40,8 +40,11 @@ struct RunSummary {
   std::int64_t steps = 0;
   std::int64_t output_points = 0;
   double end_time = 0.0;
+  RunEnd end = RunEnd::Completed;  // Stopped: an observer ended the run before the stop time
 };
 
+// The one stepping loop of every run (a system, a single FMU, the in-process engine): the grid,
+// the observers at each output point, the end when an observer asks for it.
 // Throws std::invalid_argument for bad settings (before the simulation is touched) and lets
 // the simulation's errors (FmiCallError, FmiDiscard, ...) propagate after telling the observers.
 RunSummary run(Simulation& simulation, const RunSettings& settings, std::span<Observer* const> observers);

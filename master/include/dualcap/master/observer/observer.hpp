@@ -34,7 +34,8 @@ struct Sample {
   }
 };
 
-enum class RunEnd { Completed, Failed };
+// Stopped: an observer asked for the end before the stop time (its question was answered).
+enum class RunEnd { Completed, Failed, Stopped };
 
 class Observer {
  public:
@@ -44,6 +45,9 @@ class Observer {
   // Called after on_start in every case, also when the run fails (then before the error
   // propagates), with the time of the last output point.
   virtual void on_end(double time, RunEnd how) = 0;
+  // Asked after every on_step: true ends the run there (RunEnd::Stopped), e.g. once a run's
+  // outcome is decided. Must not allocate.
+  [[nodiscard]] virtual bool stop_requested() const noexcept { return false; }
 };
 
 }  // namespace dualcap::master

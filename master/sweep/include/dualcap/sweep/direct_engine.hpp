@@ -1,5 +1,5 @@
-// The in-process engine: scenario::run_direct on the physics libraries, with the trajectory rows
-// computed from the plant's state by the robot's own kinematics.
+// The in-process engine: scenario::run_direct on the physics libraries (the master's loop over
+// direct::InProcessSimulation), its trajectory rows made as the FMU engine's (trajectory_points).
 #pragma once
 
 #include "dualcap/sweep/run_engine.hpp"

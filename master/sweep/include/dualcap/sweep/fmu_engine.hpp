@@ -3,9 +3,8 @@
 // takes. Each engine loads its own copy of the system (its own unpacked FMUs); each run makes
 // fresh instances with every parameter of the RunSpec as a start value.
 //
-// Signals at t_n pair the plant's outputs at t_n with what the contact and the controller
-// computed from them, which under sample and hold they deliver after their step from t_n: the
-// same points the in-process engine sees, so the outcome rules judge both alike.
+// The run is scenario::run_capture over the system (master::run with the capture monitor): the
+// same points and the same outcome rules as the in-process engine.
 #pragma once
 
 #include <filesystem>
@@ -28,9 +27,8 @@ class FmuEngine final : public RunEngine {
   FmuEngine& operator=(const FmuEngine&) = delete;
 
   [[nodiscard]] std::string_view name() const noexcept override { return "fmu"; }
-  // Besides RunSpec::validate(), refuses (std::invalid_argument) what the FMUs do not offer:
-  // target.dx/dy, contact_step (the system refines on the previous step's flags, not the
-  // direct path's), the continuous contact coupling.
+  // Besides RunSpec::validate(), refuses (std::invalid_argument) the continuous contact coupling,
+  // which the FMUs do not offer; a contact_step refines the system's steps (StepRefinement).
   scenario::RunSummary run(const RunSpec& spec, RunObserver* observer = nullptr) override;
 
  private:

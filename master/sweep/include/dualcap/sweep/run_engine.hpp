@@ -16,6 +16,7 @@
 
 #include "dualcap/controller/capture_sequence.hpp"
 #include "dualcap/plant/state.hpp"
+#include "dualcap/scenario/capture_run.hpp"
 #include "dualcap/scenario/run_summary.hpp"
 #include "dualcap/sweep/run_spec.hpp"
 
@@ -41,6 +42,10 @@ class RunObserver {
   // Every communication point from t = 0 on, before the outcome rules see it. Must not allocate.
   virtual void on_point(const scenario::RunSignals& signals, const TrajectoryRow& row) = 0;
 };
+
+// The capture run's point observer that shows each point to `observer` as a TrajectoryRow (the
+// robot drawn by its own kinematics); empty without an observer. Both engines use it.
+[[nodiscard]] scenario::PointObserver trajectory_points(const plant::PlantParameters& plant, RunObserver* observer);
 
 class RunEngine {
  public:
