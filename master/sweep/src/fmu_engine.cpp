@@ -4,10 +4,10 @@
 #include <string>
 #include <vector>
 
+#include "dualcap/direct/capture_channels.hpp"
 #include "dualcap/master/ssp/system_package.hpp"
 #include "dualcap/master/system/system.hpp"
 #include "dualcap/master/system/system_simulation.hpp"
-#include "dualcap/direct/capture_channels.hpp"
 #include "dualcap/scenario/capture_run.hpp"
 #include "dualcap/sweep/parameter_table.hpp"
 
