@@ -19,7 +19,7 @@
 namespace dualcap::plant::detail {
 namespace {
 
-void check_setup(int flag, const char* call) {
+void check_cvode_setup(int flag, const char* call) {
   if (flag != CV_SUCCESS) {
     throw std::runtime_error(std::string("CVODE setup failed in ") + call + " (flag " +
                              std::to_string(flag) + ")");
@@ -90,26 +90,26 @@ class CvodeSolver final : public OdeSolver {
     if (!memory_) throw std::runtime_error("CVodeCreate failed");
     void* mem = memory_.get();
     callbacks_.memory = mem;
-    check_setup(CVodeSetErrHandlerFn(mem, &SolverLog::record, &log), "CVodeSetErrHandlerFn");
-    check_setup(CVodeInit(mem, &forward_rhs, 0.0, y), "CVodeInit");
-    check_setup(CVodeSetUserData(mem, &callbacks_), "CVodeSetUserData");
-    check_setup(CVodeSStolerances(mem, settings.relative_tolerance, settings.absolute_tolerance),
+    check_cvode_setup(CVodeSetErrHandlerFn(mem, &SolverLog::record, &log), "CVodeSetErrHandlerFn");
+    check_cvode_setup(CVodeInit(mem, &forward_rhs, 0.0, y), "CVodeInit");
+    check_cvode_setup(CVodeSetUserData(mem, &callbacks_), "CVodeSetUserData");
+    check_cvode_setup(CVodeSStolerances(mem, settings.relative_tolerance, settings.absolute_tolerance),
                 "CVodeSStolerances");
-    check_setup(CVodeSetMaxNumSteps(mem, settings.max_internal_steps), "CVodeSetMaxNumSteps");
-    if (settings.order > 0) check_setup(CVodeSetMaxOrd(mem, settings.order), "CVodeSetMaxOrd");
+    check_cvode_setup(CVodeSetMaxNumSteps(mem, settings.max_internal_steps), "CVodeSetMaxNumSteps");
+    if (settings.order > 0) check_cvode_setup(CVodeSetMaxOrd(mem, settings.order), "CVodeSetMaxOrd");
     if (adams) {
       nonlinear_solver_.reset(SUNNonlinSol_FixedPoint(y, 0, context));
       if (!nonlinear_solver_) throw std::runtime_error("SUNNonlinSol_FixedPoint failed");
-      check_setup(CVodeSetNonlinearSolver(mem, nonlinear_solver_.get()), "CVodeSetNonlinearSolver");
+      check_cvode_setup(CVodeSetNonlinearSolver(mem, nonlinear_solver_.get()), "CVodeSetNonlinearSolver");
     } else {
       const sunindextype n = N_VGetLength(y);
       matrix_.reset(SUNDenseMatrix(n, n, context));
       if (!matrix_) throw std::runtime_error("SUNDenseMatrix failed");
       linear_solver_.reset(SUNLinSol_Dense(y, matrix_.get(), context));
       if (!linear_solver_) throw std::runtime_error("SUNLinSol_Dense failed");
-      check_setup(CVodeSetLinearSolver(mem, linear_solver_.get(), matrix_.get()),
+      check_cvode_setup(CVodeSetLinearSolver(mem, linear_solver_.get(), matrix_.get()),
                   "CVodeSetLinearSolver");
-      check_setup(CVodeSetJacFn(mem, &difference_jacobian), "CVodeSetJacFn");
+      check_cvode_setup(CVodeSetJacFn(mem, &difference_jacobian), "CVodeSetJacFn");
     }
   }
 

@@ -10,7 +10,7 @@
 namespace dualcap::plant::detail {
 namespace {
 
-void check_setup(int flag, const char* call) {
+void check_arkode_setup(int flag, const char* call) {
   if (flag != ARK_SUCCESS) {
     throw std::runtime_error(std::string("ARKODE setup failed in ") + call + " (flag " +
                              std::to_string(flag) + ")");
@@ -29,15 +29,15 @@ class ErkSolver final : public OdeSolver {
     memory_.reset(ERKStepCreate(rhs, 0.0, y, context));
     if (!memory_) throw std::runtime_error("ERKStepCreate failed");
     void* mem = memory_.get();
-    check_setup(ERKStepSetErrHandlerFn(mem, &SolverLog::record, &log), "ERKStepSetErrHandlerFn");
-    check_setup(ERKStepSetUserData(mem, user_data), "ERKStepSetUserData");
-    check_setup(ERKStepSStolerances(mem, settings.relative_tolerance, settings.absolute_tolerance),
+    check_arkode_setup(ERKStepSetErrHandlerFn(mem, &SolverLog::record, &log), "ERKStepSetErrHandlerFn");
+    check_arkode_setup(ERKStepSetUserData(mem, user_data), "ERKStepSetUserData");
+    check_arkode_setup(ERKStepSStolerances(mem, settings.relative_tolerance, settings.absolute_tolerance),
                 "ERKStepSStolerances");
-    check_setup(ERKStepSetMaxNumSteps(mem, settings.max_internal_steps), "ERKStepSetMaxNumSteps");
-    if (settings.order > 0) check_setup(ERKStepSetOrder(mem, settings.order), "ERKStepSetOrder");
+    check_arkode_setup(ERKStepSetMaxNumSteps(mem, settings.max_internal_steps), "ERKStepSetMaxNumSteps");
+    if (settings.order > 0) check_arkode_setup(ERKStepSetOrder(mem, settings.order), "ERKStepSetOrder");
     // No dense output is ever asked for: the steps end on tstop. A linear interpolant needs no
     // right-hand side at the end of each step, where a cubic one costs an extra evaluation.
-    check_setup(ERKStepSetInterpolantDegree(mem, 1), "ERKStepSetInterpolantDegree");
+    check_arkode_setup(ERKStepSetInterpolantDegree(mem, 1), "ERKStepSetInterpolantDegree");
   }
 
   int restart(double t0, N_Vector y0, double initial_step, double stop_time) override {

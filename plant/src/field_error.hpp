@@ -1,6 +1,7 @@
 // Internal: the one way the plant library rejects a value (dualcap::FieldError).
 #pragma once
 
+#include <cmath>
 #include <string>
 #include <string_view>
 
@@ -10,6 +11,10 @@ namespace dualcap::plant::detail {
 
 [[noreturn]] inline void reject_field(std::string_view field, std::string_view rule, double value) {
   throw FieldError(std::string(field), std::string(rule), value);
+}
+
+inline void require_finite(std::string_view field, double value) {
+  if (!std::isfinite(value)) reject_field(field, "finite", value);
 }
 
 }  // namespace dualcap::plant::detail

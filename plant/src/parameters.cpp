@@ -9,13 +9,10 @@ namespace dualcap::plant {
 namespace {
 
 using detail::reject_field;
+using detail::require_finite;
 
 void require_positive(const std::string& field, double value) {
   if (!std::isfinite(value) || value <= 0.0) reject_field(field, "finite and > 0", value);
-}
-
-void require_finite(const std::string& field, double value) {
-  if (!std::isfinite(value)) reject_field(field, "finite", value);
 }
 
 LinkParameters link(double mass, double inertia, double length) {

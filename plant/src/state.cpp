@@ -12,11 +12,9 @@
 namespace dualcap::plant {
 namespace {
 
-constexpr double deg(double degrees) { return degrees * std::numbers::pi / 180.0; }
+using detail::require_finite;
 
-void require_finite(const std::string& field, double value) {
-  if (!std::isfinite(value)) detail::reject_field(field, "finite", value);
-}
+constexpr double deg(double degrees) { return degrees * std::numbers::pi / 180.0; }
 
 std::string arm_field(int k, const char* what, int j) {
   return "init.arm" + std::to_string(k + 1) + "." + what + "[" + std::to_string(j + 1) + "]";

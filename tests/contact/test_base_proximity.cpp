@@ -9,7 +9,7 @@
 namespace dualcap::contact {
 namespace {
 
-constexpr double pi = std::numbers::pi;
+using std::numbers::pi;
 constexpr double r_t = 0.1;
 const BaseGeometry base;  // 0.32 m x 0.22 m: half extents 0.16, 0.11
 

@@ -12,7 +12,7 @@
 namespace dualcap::contact {
 namespace {
 
-constexpr double pi = std::numbers::pi;
+using std::numbers::pi;
 
 BodyState2 body_at(double x, double y, double vx = 0.0, double vy = 0.0, double omega = 0.0) {
   BodyState2 b;

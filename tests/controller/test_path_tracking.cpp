@@ -7,13 +7,14 @@
 #include <random>
 #include <vector>
 
+#include "angles.hpp"
 #include "dualcap/controller/path_tracking.hpp"
 #include "slope_form_reference.hpp"
 
 namespace dualcap::controller {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
+using dualcap::testing::kDeg;
 
 // Signed angle from a to b, reduced to [0, pi): the angle between the lines they span, measured
 // counter-clockwise from a as in Eq. (13).

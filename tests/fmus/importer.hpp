@@ -14,6 +14,9 @@
 
 namespace dualcap::test {
 
+// The communication step of the unit tests: the capture system's 1 ms.
+inline constexpr double kStep = 1e-3;
+
 class TempDir {
  public:
   TempDir();

@@ -13,7 +13,6 @@ namespace dualcap::test {
 namespace {
 
 using namespace dualcap::contact;
-constexpr double kStep = 1e-3;
 
 struct Scene {
   BodyState2 tip1, tip2, target;

@@ -13,7 +13,6 @@ namespace dualcap::test {
 namespace {
 
 using namespace dualcap::controller;
-constexpr double kStep = 1e-3;
 
 std::string joint(int arm, const char* what, int j) {
   std::string s = "arm" + std::to_string(arm + 1);

@@ -17,7 +17,7 @@ const InputScript kForce = [](Slave& s, int k) {
   s.set_int("force_scale", 1 + k % 3);
   s.set_bool("hold", k % 11 == 0);
 };
-constexpr double kStep = 0.01;
+constexpr double kLayerStep = 0.01;
 
 class LayerState : public ::testing::Test {
  protected:
@@ -29,13 +29,13 @@ class LayerState : public ::testing::Test {
 TEST_F(LayerState, GetSetRoundTripIsBitExact) {
   Slave s(fmu, "toy", &log);
   s.initialize();
-  run_steps(s, kForce, 0, 50, kStep);
+  run_steps(s, kForce, 0, 50, kLayerStep);
   fmi2FMUstate state = nullptr;
   ASSERT_EQ(f.GetFMUstate(s.component(), &state), fmi2OK);
   ASSERT_NE(state, nullptr);
-  const Trajectory first = run_steps(s, kForce, 50, 50, kStep);
+  const Trajectory first = run_steps(s, kForce, 50, 50, kLayerStep);
   ASSERT_EQ(f.SetFMUstate(s.component(), state), fmi2OK);
-  const Trajectory again = run_steps(s, kForce, 50, 50, kStep);
+  const Trajectory again = run_steps(s, kForce, 50, 50, kLayerStep);
   EXPECT_TRUE(bit_identical(first, again));
   // The continuation differs from the start: the state carried something.
   EXPECT_NE(first.front(), first.back());
@@ -50,19 +50,19 @@ TEST_F(LayerState, GetSetRoundTripIsBitExact) {
 TEST_F(LayerState, SerializedStateContinuesInAnotherInstance) {
   Slave a(fmu, "a", &log);
   a.initialize();
-  run_steps(a, kForce, 0, 30, kStep);
+  run_steps(a, kForce, 0, 30, kLayerStep);
   fmi2FMUstate state = nullptr;
   ASSERT_EQ(f.GetFMUstate(a.component(), &state), fmi2OK);
   const std::vector<char> bytes = serialize(a, state);
   EXPECT_EQ(serialize(a, state), bytes);  // deterministic
-  const Trajectory expected = run_steps(a, kForce, 30, 40, kStep);
+  const Trajectory expected = run_steps(a, kForce, 30, 40, kLayerStep);
 
   Slave b(fmu, "b", &log);  // only instantiated: the state brings its mode along
   fmi2FMUstate restored = nullptr;
   ASSERT_EQ(f.DeSerializeFMUstate(b.component(), bytes.data(), bytes.size(), &restored), fmi2OK);
   EXPECT_EQ(serialize(b, restored), bytes);  // byte-exact both ways
   ASSERT_EQ(f.SetFMUstate(b.component(), restored), fmi2OK);
-  EXPECT_TRUE(bit_identical(run_steps(b, kForce, 30, 40, kStep), expected));
+  EXPECT_TRUE(bit_identical(run_steps(b, kForce, 30, 40, kLayerStep), expected));
   f.FreeFMUstate(a.component(), &state);
   f.FreeFMUstate(b.component(), &restored);
 }
@@ -71,11 +71,11 @@ TEST_F(LayerState, TrailingPaddingFromTheImporterIsIgnored) {
   // FMPy's deSerializeFMUstate passes create_string_buffer(bytes): one NUL more than it got.
   Slave a(fmu, "a", &log);
   a.initialize();
-  run_steps(a, kForce, 0, 20, kStep);
+  run_steps(a, kForce, 0, 20, kLayerStep);
   fmi2FMUstate state = nullptr;
   ASSERT_EQ(f.GetFMUstate(a.component(), &state), fmi2OK);
   const std::vector<char> bytes = serialize(a, state);
-  const Trajectory expected = run_steps(a, kForce, 20, 20, kStep);
+  const Trajectory expected = run_steps(a, kForce, 20, 20, kLayerStep);
   std::vector<char> padded = bytes;
   padded.push_back('\0');
   Slave b(fmu, "b", &log);
@@ -83,7 +83,7 @@ TEST_F(LayerState, TrailingPaddingFromTheImporterIsIgnored) {
   ASSERT_EQ(f.DeSerializeFMUstate(b.component(), padded.data(), padded.size(), &restored), fmi2OK);
   EXPECT_EQ(serialize(b, restored), bytes);  // the padding is not part of the state
   ASSERT_EQ(f.SetFMUstate(b.component(), restored), fmi2OK);
-  EXPECT_TRUE(bit_identical(run_steps(b, kForce, 20, 20, kStep), expected));
+  EXPECT_TRUE(bit_identical(run_steps(b, kForce, 20, 20, kLayerStep), expected));
   f.FreeFMUstate(a.component(), &state);
   f.FreeFMUstate(b.component(), &restored);
 }
@@ -96,9 +96,9 @@ TEST_F(LayerState, StateIncludesTheMode) {
   fmi2FMUstate in_init = nullptr;
   ASSERT_EQ(f.GetFMUstate(s.component(), &in_init), fmi2OK);
   ASSERT_EQ(s.exit_init(), fmi2OK);
-  run_steps(s, kForce, 0, 5, kStep);
+  run_steps(s, kForce, 0, 5, kLayerStep);
   ASSERT_EQ(f.SetFMUstate(s.component(), in_init), fmi2OK);
-  EXPECT_EQ(s.step(0.0, kStep), fmi2Error);  // back in initialization mode
+  EXPECT_EQ(s.step(0.0, kLayerStep), fmi2Error);  // back in initialization mode
   ASSERT_EQ(f.SetFMUstate(s.component(), in_init), fmi2OK);  // allowed in the error state
   EXPECT_EQ(s.real("init.x"), 0.25);
   EXPECT_EQ(s.exit_init(), fmi2OK);
@@ -109,7 +109,7 @@ TEST_F(LayerState, StateIncludesTheMode) {
 TEST_F(LayerState, ForeignOrDamagedBuffersAreRefused) {
   Slave s(fmu, "toy", &log);
   s.initialize();
-  run_steps(s, kForce, 0, 10, kStep);
+  run_steps(s, kForce, 0, 10, kLayerStep);
   fmi2FMUstate state = nullptr;
   ASSERT_EQ(f.GetFMUstate(s.component(), &state), fmi2OK);
   const std::vector<char> good = serialize(s, state);

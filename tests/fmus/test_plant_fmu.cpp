@@ -14,7 +14,6 @@ namespace dualcap::test {
 namespace {
 
 using namespace dualcap::plant;
-constexpr double kStep = 1e-3;
 const std::array<double, 6> kTorque{0.02, -0.015, 0.005, -0.01, 0.02, -0.004};
 
 std::string arm_name(int k, const char* what, int j) {

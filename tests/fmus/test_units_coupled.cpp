@@ -10,7 +10,6 @@
 namespace dualcap::test {
 namespace {
 
-constexpr double kStep = 1e-3;
 
 void copy(const Slave& from, Slave& to, const std::string& name) { ASSERT_EQ(to.set(name, from.real(name)), fmi2OK); }
 

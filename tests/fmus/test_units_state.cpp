@@ -7,7 +7,6 @@
 namespace dualcap::test {
 namespace {
 
-constexpr double kStep = 1e-3;
 
 class UnitState : public ::testing::TestWithParam<UnitCase> {};
 

@@ -19,6 +19,7 @@
 #include "support/paths.hpp"
 #include "support/run_process.hpp"
 #include "support/scratch_dir.hpp"
+#include "support/text_edits.hpp"
 
 namespace dualcap::master {
 namespace {
@@ -54,11 +55,7 @@ std::vector<std::string> cells(const std::string& line) {
   return result;
 }
 
-std::string printf_17g(double value) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.17g", value);
-  return buffer;
-}
+using testing::printf_17g;
 
 TEST_F(Cli, WithoutACommandPrintsUsageAndExits2) {
   const auto none = dualcap({});

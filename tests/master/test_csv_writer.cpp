@@ -10,17 +10,14 @@
 
 #include "dualcap/master/observer/csv_writer.hpp"
 #include "support/scratch_dir.hpp"
+#include "support/text_edits.hpp"
 
 namespace dualcap::master {
 namespace {
 
 using model::VariableType;
 
-std::string printf_17g(double value) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.17g", value);
-  return buffer;
-}
+using testing::printf_17g;
 
 TEST(CsvWriter, FormatsNumbersLikePrintf17g) {
   for (const double value : {0.0, 0.1, 1.0 / 3.0, -2.5, 1e-300, 6.02214076e23, 1e21, 123456789012345678.0, 5e-324, -1e-7}) {

@@ -20,7 +20,7 @@ const model::ModelDescription& feedthrough() {
   return md;
 }
 
-std::string refusal(const std::string& csv) {
+std::string csv_refusal(const std::string& csv) {
   return error_message<std::invalid_argument>([&] { (void)InputTable::parse(csv, feedthrough(), "in.csv"); });
 }
 
@@ -59,21 +59,21 @@ TEST(InputTable, ACommunicationPointAHairBelowARowTimeCountsAsThatTime) {
 }
 
 TEST(InputTable, RefusesBadTablesWithTheLine) {
-  EXPECT_TRUE(contains_all(refusal("time,real_in\n0,1\n0.5,abc\n"), {"in.csv:3: column \"real_in\": \"abc\" is not a finite number"}));
-  EXPECT_TRUE(contains_all(refusal("time,real_in\n0,1\n0.5,nan\n"), {"in.csv:3:", "is not a finite number"}));
-  EXPECT_TRUE(contains_all(refusal("time,real_in\n0,1\n0.5,2\n0.4,3\n"),
+  EXPECT_TRUE(contains_all(csv_refusal("time,real_in\n0,1\n0.5,abc\n"), {"in.csv:3: column \"real_in\": \"abc\" is not a finite number"}));
+  EXPECT_TRUE(contains_all(csv_refusal("time,real_in\n0,1\n0.5,nan\n"), {"in.csv:3:", "is not a finite number"}));
+  EXPECT_TRUE(contains_all(csv_refusal("time,real_in\n0,1\n0.5,2\n0.4,3\n"),
                            {"in.csv:4: time 0.4 is before the previous row's 0.5 (time must not decrease)"}));
-  EXPECT_TRUE(contains_all(refusal("time,real_in,speed\n0,1,2\n"), {"in.csv:1: column \"speed\": no such variable"}));
-  EXPECT_TRUE(contains_all(refusal("time,real_out\n0,1\n"), {"in.csv:1: column \"real_out\" is not an input (causality=\"output\")"}));
-  EXPECT_TRUE(contains_all(refusal("time,string_in\n0,1\n"), {"in.csv:1: column \"string_in\" is a String input"}));
-  EXPECT_TRUE(contains_all(refusal("time,real_in,real_in\n0,1,1\n"), {"in.csv:1: column \"real_in\" appears twice"}));
-  EXPECT_TRUE(contains_all(refusal("t,real_in\n0,1\n"), {"in.csv:1: the first column must be \"time\""}));
-  EXPECT_TRUE(contains_all(refusal("time,real_in\n\n0,1,2\n"), {"in.csv:3: 3 cells, expected 2"}));
-  EXPECT_TRUE(contains_all(refusal("time,int_in\n0,1.5\n"), {"in.csv:2: column \"int_in\": \"1.5\" is not a 32-bit integer"}));
-  EXPECT_TRUE(contains_all(refusal("time,bool_in\n0,2\n"), {"in.csv:2: column \"bool_in\": \"2\" is not a Boolean"}));
-  EXPECT_TRUE(contains_all(refusal("time,real_in\n"), {"no data rows after the header"}));
-  EXPECT_TRUE(contains_all(refusal(""), {"empty file"}));
-  EXPECT_TRUE(contains_all(refusal("time,\"real_in\n0,1\n"), {"in.csv:1: unterminated quote"}));
+  EXPECT_TRUE(contains_all(csv_refusal("time,real_in,speed\n0,1,2\n"), {"in.csv:1: column \"speed\": no such variable"}));
+  EXPECT_TRUE(contains_all(csv_refusal("time,real_out\n0,1\n"), {"in.csv:1: column \"real_out\" is not an input (causality=\"output\")"}));
+  EXPECT_TRUE(contains_all(csv_refusal("time,string_in\n0,1\n"), {"in.csv:1: column \"string_in\" is a String input"}));
+  EXPECT_TRUE(contains_all(csv_refusal("time,real_in,real_in\n0,1,1\n"), {"in.csv:1: column \"real_in\" appears twice"}));
+  EXPECT_TRUE(contains_all(csv_refusal("t,real_in\n0,1\n"), {"in.csv:1: the first column must be \"time\""}));
+  EXPECT_TRUE(contains_all(csv_refusal("time,real_in\n\n0,1,2\n"), {"in.csv:3: 3 cells, expected 2"}));
+  EXPECT_TRUE(contains_all(csv_refusal("time,int_in\n0,1.5\n"), {"in.csv:2: column \"int_in\": \"1.5\" is not a 32-bit integer"}));
+  EXPECT_TRUE(contains_all(csv_refusal("time,bool_in\n0,2\n"), {"in.csv:2: column \"bool_in\": \"2\" is not a Boolean"}));
+  EXPECT_TRUE(contains_all(csv_refusal("time,real_in\n"), {"no data rows after the header"}));
+  EXPECT_TRUE(contains_all(csv_refusal(""), {"empty file"}));
+  EXPECT_TRUE(contains_all(csv_refusal("time,\"real_in\n0,1\n"), {"in.csv:1: unterminated quote"}));
 }
 
 TEST(InputTable, SplitsQuotedCells) {

@@ -15,6 +15,7 @@
 #include "support/paths.hpp"
 #include "support/run_process.hpp"
 #include "support/scratch_dir.hpp"
+#include "support/text_edits.hpp"
 #include "support/zip_builder.hpp"
 
 namespace dualcap::master {
@@ -25,11 +26,7 @@ using testing::ZipBuilder;
 
 std::string dahlquist_xml() { return testing::read_text(testing::test_fmu_source("dahlquist.xml")); }
 
-std::string replaced(std::string text, const std::string& from, const std::string& to) {
-  const auto at = text.find(from);
-  if (at == std::string::npos) throw std::logic_error("fixture lacks " + from);
-  return text.replace(at, from.size(), to);
-}
+using testing::replaced;
 
 int line_of(const std::string& text, const std::string& fragment) {
   const auto at = text.find(fragment);

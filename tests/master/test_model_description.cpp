@@ -7,6 +7,7 @@
 #include "dualcap/master/model/parse_model_description.hpp"
 #include "support/expect_error.hpp"
 #include "support/paths.hpp"
+#include "support/text_edits.hpp"
 
 namespace dualcap::master {
 namespace {
@@ -34,14 +35,9 @@ const std::string kValid = R"(<?xml version="1.0" encoding="UTF-8"?>
 </fmiModelDescription>
 )";
 
-std::string replaced(std::string text, const std::string& from, const std::string& to) {
-  const auto at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << "fixture lacks " << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
-}
+using testing::replaced;
 
-std::string refusal(const std::string& xml) {
+std::string description_refusal(const std::string& xml) {
   return error_message<LoadError>([&] { (void)model::parse_model_description(xml, "md.xml"); });
 }
 
@@ -127,98 +123,98 @@ TEST(ModelDescription, AcceptsAliasesWhenOnlyOneOfThemCanBeSet) {
 
 TEST(ModelDescription, RefusesMalformedXmlWithItsLine) {
   const auto xml = replaced(kValid, R"(<Real/></ScalarVariable>)", R"(<Real/></ScalarVariabl>)");
-  EXPECT_TRUE(contains_all(refusal(xml), {"md.xml:6: malformed XML"}));
-  EXPECT_TRUE(contains_all(refusal(""), {"md.xml", "malformed XML"}));
+  EXPECT_TRUE(contains_all(description_refusal(xml), {"md.xml:6: malformed XML"}));
+  EXPECT_TRUE(contains_all(description_refusal(""), {"md.xml", "malformed XML"}));
 }
 
 TEST(ModelDescription, RefusesDoctypeAndEntityDeclarations) {
   const auto doctype = replaced(kValid, "<fmiModelDescription ",
                                 "<!DOCTYPE fmiModelDescription [\n<!ENTITY boom \"boom\">\n]>\n<fmiModelDescription ");
-  EXPECT_TRUE(contains_all(refusal(doctype), {"md.xml:2: DOCTYPE declarations are not allowed"}));
+  EXPECT_TRUE(contains_all(description_refusal(doctype), {"md.xml:2: DOCTYPE declarations are not allowed"}));
   const auto entity = replaced(kValid, "<fmiModelDescription ", "<!ENTITY boom \"boom\">\n<fmiModelDescription ");
-  EXPECT_TRUE(contains_all(refusal(entity), {"md.xml:2: ENTITY declarations are not allowed"}));
+  EXPECT_TRUE(contains_all(description_refusal(entity), {"md.xml:2: ENTITY declarations are not allowed"}));
 }
 
 TEST(ModelDescription, RefusesOtherFmiVersions) {
-  EXPECT_TRUE(contains_all(refusal(replaced(kValid, R"(fmiVersion="2.0")", R"(fmiVersion="1.0")")),
+  EXPECT_TRUE(contains_all(description_refusal(replaced(kValid, R"(fmiVersion="2.0")", R"(fmiVersion="1.0")")),
                            {"md.xml:2: fmiVersion=\"1.0\": FMI 1.0 is not supported"}));
-  EXPECT_TRUE(contains_all(refusal(replaced(kValid, R"(fmiVersion="2.0")", R"(fmiVersion="3.0")")),
+  EXPECT_TRUE(contains_all(description_refusal(replaced(kValid, R"(fmiVersion="2.0")", R"(fmiVersion="3.0")")),
                            {"fmiVersion=\"3.0\": FMI 3.0 is not supported"}));
-  EXPECT_TRUE(contains_all(refusal(replaced(kValid, "<fmiModelDescription ", "<fmiModelDescriptio ")),
+  EXPECT_TRUE(contains_all(description_refusal(replaced(kValid, "<fmiModelDescription ", "<fmiModelDescriptio ")),
                            {"malformed XML"}));
 }
 
 TEST(ModelDescription, RefusesModelExchangeOnly) {
   const auto xml = replaced(kValid, R"(<CoSimulation modelIdentifier="m"/>)", R"(<ModelExchange modelIdentifier="m"/>)");
-  EXPECT_TRUE(contains_all(refusal(xml), {"md.xml:2: no <CoSimulation> element", "Model Exchange only"}));
+  EXPECT_TRUE(contains_all(description_refusal(xml), {"md.xml:2: no <CoSimulation> element", "Model Exchange only"}));
 }
 
 TEST(ModelDescription, RefusesAModelIdentifierThatIsNotACIdentifier) {
   const auto xml = replaced(kValid, R"(modelIdentifier="m")", R"(modelIdentifier="../../lib/evil")");
-  EXPECT_TRUE(contains_all(refusal(xml), {"md.xml:3: modelIdentifier=\"../../lib/evil\" is not a C identifier"}));
+  EXPECT_TRUE(contains_all(description_refusal(xml), {"md.xml:3: modelIdentifier=\"../../lib/evil\" is not a C identifier"}));
 }
 
 TEST(ModelDescription, RefusesDuplicateNames) {
   const auto xml = replaced(kValid, R"(name="y")", R"(name="u")");
-  EXPECT_TRUE(contains_all(refusal(xml), {"md.xml:6: duplicate variable name \"u\" (first on line 5)"}));
+  EXPECT_TRUE(contains_all(description_refusal(xml), {"md.xml:6: duplicate variable name \"u\" (first on line 5)"}));
 }
 
 TEST(ModelDescription, RefusesTwoSettableVariablesWithOneValueReference) {
   const auto xml = replaced(kValid, R"(name="p" valueReference="2")", R"(name="p" valueReference="0")");
-  EXPECT_TRUE(contains_all(refusal(xml), {"md.xml:7: duplicate value reference 0 of type Real",
+  EXPECT_TRUE(contains_all(description_refusal(xml), {"md.xml:7: duplicate value reference 0 of type Real",
                                           "\"u\" (line 5) and \"p\" can both be set"}));
 }
 
 TEST(ModelDescription, RefusesStartValuesThatAreMissingForbiddenOrMistyped) {
-  EXPECT_TRUE(contains_all(refusal(replaced(kValid, R"(causality="input"><Real start="0"/>)", R"(causality="input"><Real/>)")),
+  EXPECT_TRUE(contains_all(description_refusal(replaced(kValid, R"(causality="input"><Real start="0"/>)", R"(causality="input"><Real/>)")),
                            {"md.xml:5: variable \"u\" needs a start value"}));
-  EXPECT_TRUE(contains_all(refusal(replaced(kValid, R"(causality="output"><Real/>)", R"(causality="output"><Real start="1"/>)")),
+  EXPECT_TRUE(contains_all(description_refusal(replaced(kValid, R"(causality="output"><Real/>)", R"(causality="output"><Real start="1"/>)")),
                            {"md.xml:6: variable \"y\" must not have a start value (initial=\"calculated\")"}));
-  EXPECT_TRUE(contains_all(refusal(replaced(kValid, R"(<Real start="3"/>)", R"(<Real start="three"/>)")),
+  EXPECT_TRUE(contains_all(description_refusal(replaced(kValid, R"(<Real start="3"/>)", R"(<Real start="three"/>)")),
                            {"md.xml:7: variable \"p\": start=\"three\" is not a valid Real"}));
 }
 
 TEST(ModelDescription, RefusesInvalidCausalityVariabilityAndInitialCombinations) {
-  EXPECT_TRUE(contains_all(refusal(replaced(kValid, R"(causality="parameter" variability="fixed")",
+  EXPECT_TRUE(contains_all(description_refusal(replaced(kValid, R"(causality="parameter" variability="fixed")",
                                             R"(causality="parameter" variability="continuous")")),
                            {"md.xml:7: variable \"p\": causality=\"parameter\" with variability=\"continuous\" is not allowed"}));
-  EXPECT_TRUE(contains_all(refusal(replaced(kValid, R"(causality="parameter" variability="fixed")",
+  EXPECT_TRUE(contains_all(description_refusal(replaced(kValid, R"(causality="parameter" variability="fixed")",
                                             R"(causality="parameter" variability="fixed" initial="calculated")")),
                            {"initial=\"calculated\" is not allowed for causality=\"parameter\""}));
-  EXPECT_TRUE(contains_all(refusal(replaced(kValid, R"(causality="input"><Real start="0"/>)",
+  EXPECT_TRUE(contains_all(description_refusal(replaced(kValid, R"(causality="input"><Real start="0"/>)",
                                             R"(causality="input" variability="continuous"><Integer start="0"/>)")),
                            {"md.xml:5: variable \"u\": only Real variables can be continuous"}));
 }
 
 TEST(ModelDescription, RefusesUnknownUnitsAndTypes) {
-  EXPECT_TRUE(contains_all(refusal(replaced(kValid, R"(<Real start="3"/>)", R"(<Real start="3" unit="furlong"/>)")),
+  EXPECT_TRUE(contains_all(description_refusal(replaced(kValid, R"(<Real start="3"/>)", R"(<Real start="3" unit="furlong"/>)")),
                            {"md.xml:7: variable \"p\": unit \"furlong\" is not defined in UnitDefinitions"}));
-  EXPECT_TRUE(contains_all(refusal(replaced(kValid, R"(<Real start="3"/>)", R"(<Real start="3" declaredType="T"/>)")),
+  EXPECT_TRUE(contains_all(description_refusal(replaced(kValid, R"(<Real start="3"/>)", R"(<Real start="3" declaredType="T"/>)")),
                            {"md.xml:7: variable \"p\": unknown declaredType \"T\""}));
 }
 
 TEST(ModelDescription, RefusesAnIncompleteUnorderedOrOutOfRangeModelStructure) {
-  EXPECT_TRUE(contains_all(refusal(replaced(kValid, R"(<Outputs><Unknown index="2" dependencies="1"/></Outputs>)", "")),
+  EXPECT_TRUE(contains_all(description_refusal(replaced(kValid, R"(<Outputs><Unknown index="2" dependencies="1"/></Outputs>)", "")),
                            {"ModelStructure/Outputs lacks the output \"y\" (line 6)"}));
-  EXPECT_TRUE(contains_all(refusal(replaced(kValid, R"(<Unknown index="2" dependencies="1"/>)", R"(<Unknown index="3" dependencies="1"/>)")),
+  EXPECT_TRUE(contains_all(description_refusal(replaced(kValid, R"(<Unknown index="2" dependencies="1"/>)", R"(<Unknown index="3" dependencies="1"/>)")),
                            {"md.xml:10: ModelStructure/Outputs lists \"p\", which is not an output"}));
-  EXPECT_TRUE(contains_all(refusal(replaced(kValid, R"(<Unknown index="2" dependencies="1"/>)", R"(<Unknown index="9" dependencies="1"/>)")),
+  EXPECT_TRUE(contains_all(description_refusal(replaced(kValid, R"(<Unknown index="2" dependencies="1"/>)", R"(<Unknown index="9" dependencies="1"/>)")),
                            {"md.xml:10: ModelStructure/Outputs: index 9 is not a variable (1..3)"}));
-  EXPECT_TRUE(contains_all(refusal(replaced(kValid, R"(dependencies="1")", R"(dependencies="1 7")")),
+  EXPECT_TRUE(contains_all(description_refusal(replaced(kValid, R"(dependencies="1")", R"(dependencies="1 7")")),
                            {"md.xml:10: ModelStructure/Outputs: dependency \"7\" is not a variable index"}));
-  EXPECT_TRUE(contains_all(refusal(replaced(kValid, R"(<InitialUnknowns><Unknown index="2"/></InitialUnknowns>)", "")),
+  EXPECT_TRUE(contains_all(description_refusal(replaced(kValid, R"(<InitialUnknowns><Unknown index="2"/></InitialUnknowns>)", "")),
                            {"ModelStructure/InitialUnknowns lacks \"y\" (line 6)"}));
-  EXPECT_TRUE(contains_all(refusal(replaced(kValid, R"(<InitialUnknowns><Unknown index="2"/>)",
+  EXPECT_TRUE(contains_all(description_refusal(replaced(kValid, R"(<InitialUnknowns><Unknown index="2"/>)",
                                             R"(<InitialUnknowns><Unknown index="2"/><Unknown index="1"/>)")),
                            {"ModelStructure/InitialUnknowns must list each variable once, ordered by index"}));
-  EXPECT_TRUE(contains_all(refusal(replaced(kValid, R"(dependencies="1")", R"(dependencies="1" dependenciesKind="dependent fixed")")),
+  EXPECT_TRUE(contains_all(description_refusal(replaced(kValid, R"(dependencies="1")", R"(dependencies="1" dependenciesKind="dependent fixed")")),
                            {"dependenciesKind must have one entry per dependency"}));
 }
 
 TEST(ModelDescription, RefusesMissingRequiredAttributes) {
-  EXPECT_TRUE(contains_all(refusal(replaced(kValid, R"( guid="{g}")", "")),
+  EXPECT_TRUE(contains_all(description_refusal(replaced(kValid, R"( guid="{g}")", "")),
                            {"md.xml:2: <fmiModelDescription> lacks the required attribute guid"}));
-  EXPECT_TRUE(contains_all(refusal(replaced(kValid, R"(name="y" valueReference="1")", R"(name="y")")),
+  EXPECT_TRUE(contains_all(description_refusal(replaced(kValid, R"(name="y" valueReference="1")", R"(name="y")")),
                            {"md.xml:6: variable \"y\" lacks the required attribute valueReference"}));
 }
 

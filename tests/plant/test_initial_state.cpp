@@ -1,15 +1,15 @@
 #include <gtest/gtest.h>
 
 #include <limits>
-#include <numbers>
 #include <stdexcept>
 
+#include "angles.hpp"
 #include "dualcap/plant/robot_model.hpp"
 
 namespace dualcap::plant {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
+using dualcap::testing::kDeg;
 
 TEST(PaperInitialState, Table2PositionsAndTargetAtTheMidpoint) {
   const PlantParameters p = PlantParameters::paper();

@@ -5,6 +5,7 @@
 #include <random>
 #include <numbers>
 
+#include "angles.hpp"
 #include "dualcap/plant/robot_model.hpp"
 #include "reference_kinematics.hpp"
 
@@ -13,7 +14,7 @@ namespace {
 
 using testing::reference_bodies;
 
-constexpr double kDeg = std::numbers::pi / 180.0;
+using dualcap::testing::kDeg;
 
 TEST(Kinematics, Table2TipCentresFaceEachOtherAcrossTheTarget) {
   const PlantParameters p = PlantParameters::paper();

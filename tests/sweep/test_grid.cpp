@@ -14,7 +14,7 @@ using namespace dualcap::sweep;
 
 namespace {
 
-std::string error_of(const std::string& text) {
+std::string grid_error(const std::string& text) {
   try {
     (void)parse_grid(text, "g.txt");
   } catch (const std::invalid_argument& e) {
@@ -71,18 +71,18 @@ TEST(Grid, RunIdsCountThroughTheProductFirstLineSlowest) {
 }
 
 TEST(Grid, ErrorsNameTheFileAndLine) {
-  EXPECT_EQ(error_of("contact.contact.friction = 0.1\n\ncontact.contact.stifness = 1\n").substr(0, 36), "g.txt:3: unknown parameter \"contact.");
-  EXPECT_EQ(error_of("contact.contact.friction = 0.1, x\n"), "g.txt:1: contact.contact.friction: \"x\" is not a number");
-  EXPECT_EQ(error_of("# c\ncontact.contact.friction = 0.1\ncontact.contact.friction = 0.2\n"),
+  EXPECT_EQ(grid_error("contact.contact.friction = 0.1\n\ncontact.contact.stifness = 1\n").substr(0, 36), "g.txt:3: unknown parameter \"contact.");
+  EXPECT_EQ(grid_error("contact.contact.friction = 0.1, x\n"), "g.txt:1: contact.contact.friction: \"x\" is not a number");
+  EXPECT_EQ(grid_error("# c\ncontact.contact.friction = 0.1\ncontact.contact.friction = 0.2\n"),
             "g.txt:3: contact.contact.friction already given on line 2");
-  EXPECT_EQ(error_of("contact.contact.friction 0.1\n"), "g.txt:1: expected NAME = VALUES, got \"contact.contact.friction 0.1\"");
-  EXPECT_EQ(error_of("contact.contact.friction = \n"), "g.txt:1: no values for contact.contact.friction");
-  EXPECT_EQ(error_of("contact.contact.friction = 0:1\n"), "g.txt:1: a range is start:stop:step, got \"0:1\"");
-  EXPECT_EQ(error_of("contact.contact.friction = 0:1:0\n"), "g.txt:1: range 0:1:0 needs finite numbers and a step != 0");
-  EXPECT_EQ(error_of("\n\nplant.solver.order = 1:2:0.5\n"), "g.txt:3: plant.solver.order: 0.5 is not a whole number");
-  EXPECT_EQ(error_of("plant.solver.method = 0, 0.5\n"), "g.txt:1: plant.solver.method: 0.5 is not a whole number");
-  EXPECT_EQ(error_of("# nothing\n"), "g.txt: no NAME = VALUES line");
-  EXPECT_EQ(error_of("contact.contact.friction = 0:1:1e-5\ncontact.contact.damping = 0:1:1e-5\n"), "g.txt:2: the grid has more than 10^8 runs");
+  EXPECT_EQ(grid_error("contact.contact.friction 0.1\n"), "g.txt:1: expected NAME = VALUES, got \"contact.contact.friction 0.1\"");
+  EXPECT_EQ(grid_error("contact.contact.friction = \n"), "g.txt:1: no values for contact.contact.friction");
+  EXPECT_EQ(grid_error("contact.contact.friction = 0:1\n"), "g.txt:1: a range is start:stop:step, got \"0:1\"");
+  EXPECT_EQ(grid_error("contact.contact.friction = 0:1:0\n"), "g.txt:1: range 0:1:0 needs finite numbers and a step != 0");
+  EXPECT_EQ(grid_error("\n\nplant.solver.order = 1:2:0.5\n"), "g.txt:3: plant.solver.order: 0.5 is not a whole number");
+  EXPECT_EQ(grid_error("plant.solver.method = 0, 0.5\n"), "g.txt:1: plant.solver.method: 0.5 is not a whole number");
+  EXPECT_EQ(grid_error("# nothing\n"), "g.txt: no NAME = VALUES line");
+  EXPECT_EQ(grid_error("contact.contact.friction = 0:1:1e-5\ncontact.contact.damping = 0:1:1e-5\n"), "g.txt:2: the grid has more than 10^8 runs");
 }
 
 TEST(Grid, ThePaperGridIsTheSixHundredSixtyRunsOfSection62) {

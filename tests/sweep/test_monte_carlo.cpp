@@ -21,7 +21,7 @@ constexpr const char* kFile =
     "contact.contact.friction = normal 0.1 0.02\n"
     "contact.contact.stiffness = lognormal 6.8 0.2   # median e^6.8 = 898 N/m\n";
 
-std::string error_of(const std::string& text) {
+std::string distribution_error(const std::string& text) {
   try {
     (void)parse_distributions(text, "d.txt");
   } catch (const std::invalid_argument& e) {
@@ -97,15 +97,15 @@ TEST(MonteCarlo, DrawsFollowTheirDistributions) {
 }
 
 TEST(MonteCarlo, DistributionFilesRefuseWhatCannotBeDrawn) {
-  EXPECT_EQ(error_of("plant.target.mass = uniform 2 1\n"), "d.txt:1: uniform needs low <= high, got 2 > 1");
-  EXPECT_EQ(error_of("\nplant.target.mass = normal 2 -1\n"), "d.txt:2: normal needs sigma >= 0, got -1");
-  EXPECT_EQ(error_of("plant.target.mass = gamma 2 1\n"), "d.txt:1: unknown distribution \"gamma\" (uniform, normal or lognormal)");
-  EXPECT_EQ(error_of("plant.target.mass = uniform 2\n"), "d.txt:1: uniform takes two numbers, got 1");
-  EXPECT_EQ(error_of("plant.target.mass = uniform 1 x\n"), "d.txt:1: plant.target.mass: \"x\" is not a number");
-  EXPECT_EQ(error_of("plant.solver.order = uniform 1 3\n"), "d.txt:1: plant.solver.order is not a real parameter: it cannot be drawn");
-  EXPECT_EQ(error_of("plant.target.mass = uniform 1 2\nplant.target.mass = uniform 1 2\n"), "d.txt:2: plant.target.mass already given on line 1");
-  EXPECT_EQ(error_of("target.mas = uniform 1 2\n").substr(0, 34), "d.txt:1: unknown parameter \"target");
-  EXPECT_EQ(error_of("# empty\n"), "d.txt: no NAME = KIND A B line");
+  EXPECT_EQ(distribution_error("plant.target.mass = uniform 2 1\n"), "d.txt:1: uniform needs low <= high, got 2 > 1");
+  EXPECT_EQ(distribution_error("\nplant.target.mass = normal 2 -1\n"), "d.txt:2: normal needs sigma >= 0, got -1");
+  EXPECT_EQ(distribution_error("plant.target.mass = gamma 2 1\n"), "d.txt:1: unknown distribution \"gamma\" (uniform, normal or lognormal)");
+  EXPECT_EQ(distribution_error("plant.target.mass = uniform 2\n"), "d.txt:1: uniform takes two numbers, got 1");
+  EXPECT_EQ(distribution_error("plant.target.mass = uniform 1 x\n"), "d.txt:1: plant.target.mass: \"x\" is not a number");
+  EXPECT_EQ(distribution_error("plant.solver.order = uniform 1 3\n"), "d.txt:1: plant.solver.order is not a real parameter: it cannot be drawn");
+  EXPECT_EQ(distribution_error("plant.target.mass = uniform 1 2\nplant.target.mass = uniform 1 2\n"), "d.txt:2: plant.target.mass already given on line 1");
+  EXPECT_EQ(distribution_error("target.mas = uniform 1 2\n").substr(0, 34), "d.txt:1: unknown parameter \"target");
+  EXPECT_EQ(distribution_error("# empty\n"), "d.txt: no NAME = KIND A B line");
   EXPECT_THROW(MonteCarloDesign(parse_distributions(kFile, "d"), 0, 1), std::invalid_argument);
 }
 

@@ -15,23 +15,16 @@
 namespace dualcap::master::testing {
 namespace {
 
-const std::string kFeedthroughPorts = connectors({connector("real_in", "input"), connector("real_out", "output"),
+const std::string kRealIntFeedthroughPorts = connectors({connector("real_in", "input"), connector("real_out", "output"),
                                                   connector("int_in", "input", "Integer"),
                                                   connector("int_out", "output", "Integer")});
-const std::string kOdePorts = connectors({connector("u", "input"), connector("x", "output")});
 
 std::string elements(const std::vector<std::pair<std::string, std::string>>& units) {
   std::string text = "<ssd:Elements>\n";
   for (const auto& [name, fmu] : units) {
-    text += component(name, fmu, fmu == "feedthrough" ? kFeedthroughPorts : kOdePorts);
+    text += component(name, fmu, fmu == "feedthrough" ? kRealIntFeedthroughPorts : ode_ports());
   }
   return text + "</ssd:Elements>\n";
-}
-
-std::string links(const std::vector<std::string>& list) {
-  std::string text = "<ssd:Connections>\n";
-  for (const auto& c : list) text += c;
-  return text + "</ssd:Connections>\n";
 }
 
 class SteppingOrderTest : public ::testing::Test {
@@ -52,7 +45,7 @@ TEST_F(SteppingOrderTest, FeedthroughUnitStepsBeforeTheStateUnitItFeeds) {
   // The capture pattern in miniature: the state unit (ode, declared first) drives the
   // feedthrough unit (ft), whose output drives the state unit back.
   const auto system = load(elements({{"ode", "coupled_dahlquist"}, {"ft", "feedthrough"}}) +
-                           links({connection("ode", "x", "ft", "real_in"), connection("ft", "real_out", "ode", "u")}));
+                           connections({connection("ode", "x", "ft", "real_in"), connection("ft", "real_out", "ode", "u")}));
   EXPECT_FALSE(system.components()[0].direct_feedthrough);
   EXPECT_TRUE(system.components()[1].direct_feedthrough);
   EXPECT_EQ(names(system), (std::vector<std::string>{"ft", "ode"}));
@@ -71,14 +64,14 @@ TEST_F(SteppingOrderTest, FeedthroughUnitStepsBeforeTheStateUnitItFeeds) {
 TEST_F(SteppingOrderTest, ChainOfFeedthroughsStepsInDependencyOrderWhateverTheDeclarationOrder) {
   const auto system = load(elements({{"c1", "feedthrough"}, {"c2", "feedthrough"}, {"ode", "coupled_dahlquist"},
                                      {"c3", "feedthrough"}}) +
-                           links({connection("c2", "real_out", "c1", "real_in"), connection("c3", "real_out", "c2", "real_in"),
+                           connections({connection("c2", "real_out", "c1", "real_in"), connection("c3", "real_out", "c2", "real_in"),
                                   connection("ode", "x", "c3", "real_in"), connection("c1", "real_out", "ode", "u")}));
   EXPECT_EQ(names(system), (std::vector<std::string>{"c3", "c2", "c1", "ode"}));
 }
 
 TEST_F(SteppingOrderTest, StateUnitsCoupledToEachOtherStepInDeclarationOrder) {
   const auto system = load(elements({{"b", "coupled_dahlquist"}, {"a", "coupled_dahlquist"}}) +
-                           links({connection("a", "x", "b", "u"), connection("b", "x", "a", "u")}));
+                           connections({connection("a", "x", "b", "u"), connection("b", "x", "a", "u")}));
   EXPECT_EQ(names(system), (std::vector<std::string>{"b", "a"}));
   EXPECT_TRUE(system.order().lagging.empty()) << "a state output is valid at t_n in either order";
 }
@@ -87,7 +80,7 @@ TEST_F(SteppingOrderTest, UnitsReadingEachOthersDirectOutputsWithoutALoopReportT
   // a.real_out -> b.real_in and b.int_out -> a.int_in: no cycle of direct dependencies (real and
   // int paths are separate), but each unit needs the other's new output: one must lag.
   const auto system = load(elements({{"a", "feedthrough"}, {"b", "feedthrough"}}) +
-                           links({connection("a", "real_out", "b", "real_in"), connection("b", "int_out", "a", "int_in")}));
+                           connections({connection("a", "real_out", "b", "real_in"), connection("b", "int_out", "a", "int_in")}));
   EXPECT_EQ(names(system), (std::vector<std::string>{"a", "b"}));
   ASSERT_EQ(system.order().lagging.size(), 1u);
   const auto& lagging = system.couplings()[system.order().lagging.front()];
@@ -97,7 +90,7 @@ TEST_F(SteppingOrderTest, UnitsReadingEachOthersDirectOutputsWithoutALoopReportT
 TEST_F(SteppingOrderTest, LoopThroughThreeUnitsIsNamedInFull) {
   const auto message = error_message<LoadError>([&] {
     (void)load(elements({{"a", "feedthrough"}, {"b", "feedthrough"}, {"c", "feedthrough"}}) +
-               links({connection("b", "real_out", "c", "real_in"), connection("a", "real_out", "b", "real_in"),
+               connections({connection("b", "real_out", "c", "real_in"), connection("a", "real_out", "b", "real_in"),
                       connection("c", "real_out", "a", "real_in")}));
   });
   EXPECT_TRUE(contains_all(message, {"algebraic loop",
@@ -108,7 +101,7 @@ TEST_F(SteppingOrderTest, LoopThroughThreeUnitsIsNamedInFull) {
 
 TEST_F(SteppingOrderTest, ConnectingAUnitToItselfThroughADirectDependencyIsALoop) {
   const auto message = error_message<LoadError>([&] {
-    (void)load(elements({{"a", "feedthrough"}}) + links({connection("a", "real_out", "a", "real_in")}));
+    (void)load(elements({{"a", "feedthrough"}}) + connections({connection("a", "real_out", "a", "real_in")}));
   });
   EXPECT_TRUE(contains_all(message, {"algebraic loop", "a.real_out -> a.real_in -> a.real_out"})) << message;
 }

@@ -16,12 +16,11 @@
 namespace dualcap::master::testing {
 namespace {
 
-const std::string kOdePorts = connectors({connector("u", "input"), connector("x", "output")});
-const std::string kFeedthroughPorts = connectors({connector("real_in", "input"), connector("real_out", "output")});
+const std::string kRealFeedthroughPorts = connectors({connector("real_in", "input"), connector("real_out", "output")});
 
 std::string loop_system() {
   return ssd(inline_reals({{"ode.k", 2.0}, {"ode.c", 0.0}}) + "<ssd:Elements>\n" +
-                 component("ode", "coupled_dahlquist", kOdePorts) + component("ft", "feedthrough", kFeedthroughPorts) +
+                 component("ode", "coupled_dahlquist", ode_ports()) + component("ft", "feedthrough", kRealFeedthroughPorts) +
                  "</ssd:Elements>\n<ssd:Connections>\n" + connection("ode", "x", "ft", "real_in") +
                  connection("ft", "real_out", "ode", "u") + "</ssd:Connections>\n",
              "<ssd:DefaultExperiment startTime=\"0\" stopTime=\"0.5\"/>\n");
@@ -116,8 +115,8 @@ TEST_F(SystemCli, RefusesUnsafeArchivesAndBadDescriptionsWithExitOne) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_TRUE(contains_all(r.err, {"no SystemStructure.ssd at the root of the archive"})) << r.err;
 
-  const auto loop = folder_.write(ssd("<ssd:Elements>\n" + component("a", "feedthrough", kFeedthroughPorts) +
-                                      component("b", "feedthrough", kFeedthroughPorts) + "</ssd:Elements>\n" +
+  const auto loop = folder_.write(ssd("<ssd:Elements>\n" + component("a", "feedthrough", kRealFeedthroughPorts) +
+                                      component("b", "feedthrough", kRealFeedthroughPorts) + "</ssd:Elements>\n" +
                                       "<ssd:Connections>\n" + connection("a", "real_out", "b", "real_in") +
                                       connection("b", "real_out", "a", "real_in") + "</ssd:Connections>\n"),
                                   "loop.ssd");

@@ -30,7 +30,7 @@ std::string components(const std::vector<std::string>& a_connectors, const std::
   return text + "</ssd:Elements>\n";
 }
 
-const std::vector<std::string> kFeedthroughPorts{connector("real_in", "input"), connector("real_out", "output"),
+const std::vector<std::string> kFeedthroughConnectors{connector("real_in", "input"), connector("real_out", "output"),
                                                  connector("int_in", "input", "Integer"),
                                                  connector("int_out", "output", "Integer"),
                                                  connector("real_offset", "parameter")};
@@ -59,7 +59,7 @@ class SystemLoad : public ::testing::Test {
 
 TEST_F(SystemLoad, ResolvesCouplingsFromSourceToSinkWhicheverEndIsStart) {
   // Written end-to-start: the kinds decide the direction (SSP 1.0 section 5.3.6).
-  const auto system = load(ssd(components(kFeedthroughPorts) +
+  const auto system = load(ssd(components(kFeedthroughConnectors) +
                                connections({connection("ode", "u", "a", "real_out"), connection("a", "real_in", "ode", "x")})));
   ASSERT_EQ(system.couplings().size(), 2u);
   EXPECT_EQ(system.name_of(system.couplings()[0].from), "a.real_out");
@@ -90,7 +90,7 @@ TEST_F(SystemLoad, AcceptsOneUnitUnderAnotherName) {
 }
 
 TEST_F(SystemLoad, RefusesConnectionsThatCannotCarryAValue) {
-  const std::string parts = components(kFeedthroughPorts);
+  const std::string parts = components(kFeedthroughConnectors);
   // Elements: lines 7..(7 + 3 components); the first connection follows ssd:Connections.
   auto refused = [&](const std::string& c) { return refusal(ssd(parts + connections({c}))); };
   EXPECT_TRUE(contains_all(refused(connection("zz", "x", "a", "real_in")), {"unknown element \"zz\""}));
@@ -115,7 +115,7 @@ TEST_F(SystemLoad, RefusesConnectionsThatCannotCarryAValue) {
 }
 
 TEST_F(SystemLoad, NamesAnAlgebraicLoop) {
-  const std::string text = ssd(components(kFeedthroughPorts) +
+  const std::string text = ssd(components(kFeedthroughConnectors) +
                                connections({connection("a", "real_out", "b", "real_in"), connection("b", "real_out", "a", "real_in")}));
   const auto message = refusal(text);
   EXPECT_TRUE(contains_all(message, {"algebraic loop", "a.real_out -> b.real_in -> b.real_out -> a.real_in -> a.real_out"}))
@@ -128,7 +128,7 @@ TEST_F(SystemLoad, NamesAnAlgebraicLoop) {
 }
 
 TEST_F(SystemLoad, ResolvesParameterBindingsAndRefusesWhatCannotBeBound) {
-  const std::string parts = components(kFeedthroughPorts);
+  const std::string parts = components(kFeedthroughConnectors);
   auto with_parameters = [&](const std::string& bindings, const std::vector<std::string>& cs = {}) {
     return ssd(bindings + parts + connections(cs.empty() ? std::vector<std::string>{connection("ode", "x", "a", "real_in")} : cs));
   };
@@ -177,7 +177,7 @@ TEST_F(SystemLoad, NamesTheComponentWhoseFmuCannotBeLoaded) {
 TEST(SystemStartValue, ParsesComponentVariablesAndRefusesTheRest) {
   const SystemFolder folder({"feedthrough", "coupled_dahlquist"}, "system-set");
   const auto package = ssp::SystemPackage::open(folder.write(ssd(
-      components(kFeedthroughPorts) + connections({connection("ode", "x", "a", "real_in")}) )));
+      components(kFeedthroughConnectors) + connections({connection("ode", "x", "a", "real_in")}) )));
   const auto system = System::load(package.structure());
   const auto k = parse_system_start_value(system, "ode.k=3.5");
   EXPECT_EQ(system.name_of(k.port), "ode.k");

@@ -21,19 +21,12 @@
 namespace dualcap::master::testing {
 namespace {
 
-const std::string kFeedthroughPorts =
+const std::string kAllTypesFeedthroughPorts =
     connectors({connector("real_in", "input"), connector("real_out", "output"), connector("int_in", "input", "Integer"),
                 connector("int_out", "output", "Integer"), connector("bool_in", "input", "Boolean"),
                 connector("bool_out", "output", "Boolean"), connector("string_in", "input", "String"),
                 connector("string_out", "output", "String"), connector("enum_in", "input", "Enumeration"),
                 connector("enum_out", "output", "Enumeration")});
-const std::string kOdePorts = connectors({connector("u", "input"), connector("x", "output")});
-
-std::string links(const std::vector<std::string>& list) {
-  std::string text = "<ssd:Connections>\n";
-  for (const auto& c : list) text += c;
-  return text + "</ssd:Connections>\n";
-}
 
 struct Trajectory {
   std::vector<double> time;
@@ -82,9 +75,9 @@ class CoupledDahlquist : public SystemRun {
     // "fine": a Boolean input of the system itself, the signal of the refinement test.
     load(connectors({connector("fine", "input", "Boolean")}) +
          inline_reals({{"A.k", kK}, {"A.c", kC}, {"A.x0", 1.0}, {"B.k", kK}, {"B.c", kC}, {"B.x0", 0.0}}) +
-         "<ssd:Elements>\n" + component("A", "coupled_dahlquist", kOdePorts) +
-         component("B", "coupled_dahlquist", kOdePorts) + "</ssd:Elements>\n" +
-         links({connection("A", "x", "B", "u"), connection("B", "x", "A", "u")}));
+         "<ssd:Elements>\n" + component("A", "coupled_dahlquist", ode_ports()) +
+         component("B", "coupled_dahlquist", ode_ports()) + "</ssd:Elements>\n" +
+         connections({connection("A", "x", "B", "u"), connection("B", "x", "A", "u")}));
   }
   // Analytic: the sum decays at k - c, the difference at k + c.
   static double exact_a(double t) { return 0.5 * (std::exp((kC - kK) * t) + std::exp(-(kK + kC) * t)); }
@@ -179,9 +172,9 @@ class FeedthroughLoop : public SystemRun {
   // ode.x -> ft.real_in, ft.real_out = real_in + offset -> ode.u; ode declared first.
   void SetUp() override {
     load(inline_reals({{"ode.k", 2.0}, {"ode.c", 1.5}, {"ode.x0", 1.0}, {"ft.real_offset", 0.25}}) +
-         "<ssd:Elements>\n" + component("ode", "coupled_dahlquist", kOdePorts) +
-         component("ft", "feedthrough", kFeedthroughPorts) + "</ssd:Elements>\n" +
-         links({connection("ode", "x", "ft", "real_in"), connection("ft", "real_out", "ode", "u")}));
+         "<ssd:Elements>\n" + component("ode", "coupled_dahlquist", ode_ports()) +
+         component("ft", "feedthrough", kAllTypesFeedthroughPorts) + "</ssd:Elements>\n" +
+         connections({connection("ode", "x", "ft", "real_in"), connection("ft", "real_out", "ode", "u")}));
   }
 };
 
@@ -298,8 +291,8 @@ TEST_F(SystemRun, EveryTypeTravelsThroughAChainAndTheDefaultRecordsEveryOutput) 
     chain.push_back(connection("a", std::string(port) + "_out", "b", std::string(port) + "_in"));
   }
   load(inline_reals({{"a.real_offset", 0.5}, {"b.real_offset", 0.25}}) + "<ssd:Elements>\n" +
-       component("b", "feedthrough", kFeedthroughPorts) + component("a", "feedthrough", kFeedthroughPorts) +
-       "</ssd:Elements>\n" + links(chain));
+       component("b", "feedthrough", kAllTypesFeedthroughPorts) + component("a", "feedthrough", kAllTypesFeedthroughPorts) +
+       "</ssd:Elements>\n" + connections(chain));
   SystemSetup setup;
   setup.start_values = {set("a.real_in=1.5"), set("a.int_in=-7"), set("a.bool_in=true"), set("a.string_in=hello"),
                         set("a.enum_in=green")};
@@ -323,8 +316,8 @@ TEST_F(SystemRun, SystemConnectorsCarryValuesInAndOut) {
        "<ssv:Parameter name=\"level\"><ssv:Real value=\"4\"/></ssv:Parameter>\n"
        "<ssv:Parameter name=\"a.real_offset\"><ssv:Real value=\"0.5\"/></ssv:Parameter>\n"
        "</ssv:Parameters></ssv:ParameterSet>\n</ssd:ParameterValues></ssd:ParameterBinding></ssd:ParameterBindings>\n" +
-       "<ssd:Elements>\n" + component("a", "feedthrough", kFeedthroughPorts) + "</ssd:Elements>\n" +
-       links({connection("", "level", "a", "real_in"), connection("a", "real_out", "", "y")}));
+       "<ssd:Elements>\n" + component("a", "feedthrough", kAllTypesFeedthroughPorts) + "</ssd:Elements>\n" +
+       connections({connection("", "level", "a", "real_in"), connection("a", "real_out", "", "y")}));
   const Trajectory bound = run({}, 0.2, 0.1);
   ASSERT_EQ(bound.values.size(), 1u) << "the default records the system's outputs";
   for (const double y : bound.values.at("y")) EXPECT_EQ(y, 4.5);

@@ -12,10 +12,6 @@ namespace {
 
 constexpr std::size_t kMaxRuns = 100'000'000;
 
-[[noreturn]] void fail(std::string_view source, int line, const std::string& reason) {
-  throw std::invalid_argument(std::string(source) + ":" + std::to_string(line) + ": " + reason);
-}
-
 }  // namespace
 
 std::size_t Grid::size() const noexcept {
@@ -58,7 +54,7 @@ Grid parse_grid(std::string_view content, std::string_view source) {
     line = text::trim(line.substr(0, line.find('#')));
     if (line.empty()) continue;
     const auto equals = line.find('=');
-    if (equals == std::string_view::npos) fail(source, line_number, "expected NAME = VALUES, got \"" + std::string(line) + "\"");
+    if (equals == std::string_view::npos) text::fail_at(source, line_number, "expected NAME = VALUES, got \"" + std::string(line) + "\"");
     const std::string_view name = text::trim(line.substr(0, equals));
     const std::string_view values = text::trim(line.substr(equals + 1));
     GridAxis axis{nullptr, {}, line_number};
@@ -81,10 +77,10 @@ Grid parse_grid(std::string_view content, std::string_view source) {
         for (std::string_view word : text::split(values, ',')) axis.values.push_back(parse_value(parameter, word));
       }
     } catch (const std::invalid_argument& e) {
-      fail(source, line_number, e.what());
+      text::fail_at(source, line_number, e.what());
     }
     grid.axes.push_back(std::move(axis));
-    if (grid.size() > kMaxRuns) fail(source, line_number, "the grid has more than 10^8 runs");
+    if (grid.size() > kMaxRuns) text::fail_at(source, line_number, "the grid has more than 10^8 runs");
   }
   if (grid.axes.empty()) throw std::invalid_argument(std::string(source) + ": no NAME = VALUES line");
   return grid;

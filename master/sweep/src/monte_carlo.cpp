@@ -11,10 +11,6 @@
 namespace dualcap::sweep {
 namespace {
 
-[[noreturn]] void fail(std::string_view source, int line, const std::string& reason) {
-  throw std::invalid_argument(std::string(source) + ":" + std::to_string(line) + ": " + reason);
-}
-
 const char* kind_name(DistributionKind kind) {
   switch (kind) {
     case DistributionKind::uniform: return "uniform";
@@ -58,24 +54,24 @@ std::vector<Distribution> parse_distributions(std::string_view content, std::str
     line = text::trim(line.substr(0, line.find('#')));
     if (line.empty()) continue;
     const auto equals = line.find('=');
-    if (equals == std::string_view::npos) fail(source, line_number, "expected NAME = KIND A B, got \"" + std::string(line) + "\"");
+    if (equals == std::string_view::npos) text::fail_at(source, line_number, "expected NAME = KIND A B, got \"" + std::string(line) + "\"");
     Distribution d;
     d.line = line_number;
     try {
       d.parameter = &parameter_table().at(text::trim(line.substr(0, equals)));
     } catch (const std::invalid_argument& e) {
-      fail(source, line_number, e.what());
+      text::fail_at(source, line_number, e.what());
     }
     const Parameter& p = *d.parameter;
-    if (p.kind != ValueKind::real) fail(source, line_number, p.name + " is not a real parameter: it cannot be drawn");
+    if (p.kind != ValueKind::real) text::fail_at(source, line_number, p.name + " is not a real parameter: it cannot be drawn");
     for (const Distribution& other : result) {
-      if (other.parameter == d.parameter) fail(source, line_number, p.name + " already given on line " + std::to_string(other.line));
+      if (other.parameter == d.parameter) text::fail_at(source, line_number, p.name + " already given on line " + std::to_string(other.line));
     }
     std::vector<std::string_view> words;
     for (std::string_view w : text::split(text::trim(line.substr(equals + 1)), ' ')) {
       if (!w.empty()) words.push_back(w);
     }
-    if (words.empty()) fail(source, line_number, "no distribution for " + p.name);
+    if (words.empty()) text::fail_at(source, line_number, "no distribution for " + p.name);
     if (words[0] == "uniform") {
       d.kind = DistributionKind::uniform;
     } else if (words[0] == "normal") {
@@ -83,20 +79,20 @@ std::vector<Distribution> parse_distributions(std::string_view content, std::str
     } else if (words[0] == "lognormal") {
       d.kind = DistributionKind::lognormal;
     } else {
-      fail(source, line_number, "unknown distribution \"" + std::string(words[0]) + "\" (uniform, normal or lognormal)");
+      text::fail_at(source, line_number, "unknown distribution \"" + std::string(words[0]) + "\" (uniform, normal or lognormal)");
     }
-    if (words.size() != 3) fail(source, line_number, std::string(words[0]) + " takes two numbers, got " + std::to_string(words.size() - 1));
+    if (words.size() != 3) text::fail_at(source, line_number, std::string(words[0]) + " takes two numbers, got " + std::to_string(words.size() - 1));
     try {
       d.a = parse_value(p, words[1]);
       d.b = parse_value(p, words[2]);
     } catch (const std::invalid_argument& e) {
-      fail(source, line_number, e.what());
+      text::fail_at(source, line_number, e.what());
     }
     if (d.kind == DistributionKind::uniform && d.a > d.b) {
-      fail(source, line_number, "uniform needs low <= high, got " + text::number(d.a) + " > " + text::number(d.b));
+      text::fail_at(source, line_number, "uniform needs low <= high, got " + text::number(d.a) + " > " + text::number(d.b));
     }
     if (d.kind != DistributionKind::uniform && d.b < 0.0) {
-      fail(source, line_number, std::string(words[0]) + " needs sigma >= 0, got " + text::number(d.b));
+      text::fail_at(source, line_number, std::string(words[0]) + " needs sigma >= 0, got " + text::number(d.b));
     }
     result.push_back(d);
   }

@@ -100,4 +100,8 @@ std::vector<std::string> csv_fields(std::string_view line) {
   return fields;
 }
 
+void fail_at(std::string_view source, int line, const std::string& reason) {
+  throw std::invalid_argument(std::string(source) + ":" + std::to_string(line) + ": " + reason);
+}
+
 }  // namespace dualcap::sweep::text

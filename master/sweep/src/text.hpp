@@ -21,5 +21,7 @@ namespace dualcap::sweep::text {
 [[nodiscard]] std::string csv_quoted(std::string_view text);
 // A CSV line split into fields, quotes removed ("" inside quotes is one ").
 [[nodiscard]] std::vector<std::string> csv_fields(std::string_view line);
+// Refuses line `line` of a design file: std::invalid_argument "source:line: reason".
+[[noreturn]] void fail_at(std::string_view source, int line, const std::string& reason);
 
 }  // namespace dualcap::sweep::text

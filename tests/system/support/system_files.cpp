@@ -26,11 +26,19 @@ std::string component(std::string_view name, std::string_view fmu, std::string_v
          std::string(children) + "</ssd:Component>\n";
 }
 
-std::string connectors(const std::vector<std::string>& list) {
-  std::string text = "<ssd:Connectors>\n";
+namespace {
+std::string element_list(std::string_view tag, const std::vector<std::string>& list) {
+  std::string text = "<ssd:" + std::string(tag) + ">\n";
   for (const auto& c : list) text += c;
-  return text + "</ssd:Connectors>\n";
+  return text + "</ssd:" + std::string(tag) + ">\n";
 }
+}  // namespace
+
+std::string connectors(const std::vector<std::string>& list) { return element_list("Connectors", list); }
+
+std::string connections(const std::vector<std::string>& list) { return element_list("Connections", list); }
+
+std::string ode_ports() { return connectors({connector("u", "input"), connector("x", "output")}); }
 
 std::string connector(std::string_view name, std::string_view kind, std::string_view type, std::string_view unit) {
   std::string text = "<ssd:Connector name=\"" + std::string(name) + "\" kind=\"" + std::string(kind) + "\">";

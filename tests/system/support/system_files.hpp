@@ -19,6 +19,10 @@ std::string ssd(std::string_view system, std::string_view tail = {});
 std::string component(std::string_view name, std::string_view fmu, std::string_view children);
 // <ssd:Connectors> of the given <ssd:Connector>s.
 std::string connectors(const std::vector<std::string>& list);
+// The ports of the test FMU "ode": input u, output x.
+std::string ode_ports();
+// <ssd:Connections> around `list` (connection() rows).
+std::string connections(const std::vector<std::string>& list);
 // <ssd:Connector name kind><ssc:TYPE [unit]/></ssd:Connector>; empty type: no type element.
 std::string connector(std::string_view name, std::string_view kind, std::string_view type = "Real",
                       std::string_view unit = {});
