@@ -1,4 +1,5 @@
 #include <cmath>
+#include <span>
 #include <stdexcept>
 #include <string>
 
@@ -16,9 +17,19 @@ std::int64_t steps_per_output(const RunSettings& settings) {
   return static_cast<std::int64_t>(std::round(*settings.output_interval / settings.step));
 }
 
+// Every number of the sample finite? One pass over the contiguous values, branch-free (x - x
+// is 0 for a finite x, NaN for inf and NaN), instead of a walk over the channels' records: the
+// check runs at every output point of every run.
+bool all_finite(std::span<const double> numbers) noexcept {
+  double zero = 0.0;
+  for (const double x : numbers) zero += x - x;
+  return zero == 0.0;
+}
+
 // A row with inf or NaN is garbage, and so is every row after it: the run ends at the first
 // one, naming the variable and the time; the rows before it are kept (on_end with Failed).
 void require_finite(const Sample& sample, double time) {
+  if (all_finite(sample.numbers)) [[likely]] return;
   for (std::size_t c = 0; c < sample.channels.size(); ++c) {
     if (sample.channels[c].is_string()) continue;
     const double value = sample.number(c);
