@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "dualcap/plant/robot_model.hpp"
 #include "dualcap/scenario/direct_run.hpp"
@@ -77,4 +79,21 @@ TEST(DirectCase3, ContactForcesAreInternalSoTotalMomentumIsConserved) {
   EXPECT_LT(max_linear, 1e-9 * target_scale);
   const double spin_scale = 0.003583 * 3.0;  // kg m^2/s: the target's initial spin momentum
   EXPECT_LT(max_angular, 2e-2 * spin_scale);
+}
+
+TEST(DirectCase3, ASignalThatIsNotFiniteEndsTheRunNamingItAndTheTime) {
+  // The summarizer does not check its signals again: the run loop checks every channel of
+  // every sample before the capture monitor sees it.
+  direct::Scenario scenario = direct::Scenario::paper(65.0, 7.0, 0.25);
+  scenario.initial.target_velocity = {1e200, 0.0};
+  RunOptions options;
+  options.rules.end_time = 1.0;
+  try {
+    (void)run_direct(scenario, options);
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("\" is inf at t = "), std::string::npos) << what;
+    EXPECT_NE(what.find("the rows before it are kept"), std::string::npos) << what;
+  }
 }

@@ -210,18 +210,3 @@ TEST(RunSummary, UndecidedRunIsClosedAsEscapeWithNullCaptureTime) {
   EXPECT_EQ(r.verdict.outcome, Outcome::escape);
   EXPECT_NE(to_json(r).find("\"capture_time\": null"), std::string::npos);
 }
-
-TEST(RunSummary, ASignalThatIsNotFiniteEndsTheRunNamingItAndTheTime) {
-  RunSummarizer sum(OutcomeRules{}, kPaperRobot);
-  RunSignals s;
-  s.outcome = safe_at(0.0);
-  EXPECT_FALSE(sum.update(s));
-  s.outcome.time = 0.25;
-  s.outcome.target.velocity.x() = INFINITY;
-  try {
-    sum.update(s);
-    FAIL() << "no error";
-  } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), "target.vx is inf at t = 0.25 s: the run cannot be judged");
-  }
-}

@@ -1,10 +1,7 @@
 #include "dualcap/scenario/run_summary.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
-#include <stdexcept>
-#include <utility>
 
 namespace dualcap::scenario {
 
@@ -18,31 +15,7 @@ void fill_plant_signals(const plant::PlantState& state, RunSignals& r) {
   r.base_spin = state.qdot[ix::base_theta];
 }
 
-namespace {
-// The signals the rules read must be numbers: a run whose state overflowed (a finite but absurd
-// start) ends here, naming the first signal that is not and the time, instead of being judged
-// on infinities. Only the failure path formats (no allocation per step).
-void require_finite_signals(const RunSignals& s) {
-  const OutcomeSignals& o = s.outcome;
-  const std::pair<const char*, double> signals[] = {
-      {"base.x", o.base.position.x()},       {"base.y", o.base.position.y()},     {"base.theta", o.base.angle},
-      {"base.vx", o.base.velocity.x()},      {"base.vy", o.base.velocity.y()},    {"base.omega", o.base.angular_velocity},
-      {"target.x", o.target.position.x()},   {"target.y", o.target.position.y()}, {"target.theta", o.target.angle},
-      {"target.vx", o.target.velocity.x()},  {"target.vy", o.target.velocity.y()}, {"target.omega", o.target.angular_velocity},
-      {"arm1.q[2]", o.elbow_angle[0]},       {"arm2.q[2]", o.elbow_angle[1]},     {"base_distance", o.base_distance},
-      {"normal_force1", s.normal_force[0]},  {"normal_force2", s.normal_force[1]}};
-  for (const auto& [name, value] : signals) {
-    if (!std::isfinite(value)) {
-      char text[160];
-      std::snprintf(text, sizeof text, "%s is %g at t = %.6g s: the run cannot be judged", name, value, o.time);
-      throw std::runtime_error(text);
-    }
-  }
-}
-}  // namespace
-
 bool RunSummarizer::update(const RunSignals& s) {
-  require_finite_signals(s);
   if (!started_) {
     summary_.initial_target_spin = s.target_spin;
     started_ = true;

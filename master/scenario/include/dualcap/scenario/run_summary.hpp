@@ -38,8 +38,9 @@ struct RunSummary {
 class RunSummarizer {
  public:
   RunSummarizer(const OutcomeRules& rules, const OutcomeModel& model) : monitor_(rules, model) {}
-  // Returns true once the outcome is decided. Throws std::runtime_error naming the signal and
-  // the time when one is not finite.
+  // Returns true once the outcome is decided. The signals are finite: they are channels of the
+  // run's samples, each checked by master::run before an observer sees it (a run with inf or NaN
+  // ends there, naming the channel and the time), so they are not checked again here.
   bool update(const RunSignals& s);
   // Closes the run at its last point (undecided -> escape by time-out) and returns the summary.
   const RunSummary& finish();
