@@ -87,9 +87,13 @@ CaptureController::CaptureController(const plant::PlantParameters& plant,
 
 const ControllerOutputs& CaptureController::step(const ControllerInputs& in) {
   model_.evaluate_control(in.q, in.qdot, kin_);  // the tips and H's base rows: all it reads
+  return step(in, kin_);
+}
+
+const ControllerOutputs& CaptureController::step(const ControllerInputs& in, const plant::RobotKinematics& kin) {
   const BodyState2 base{in.q.head<2>(), in.q[2], in.qdot.head<2>(), in.qdot[2]};
   out_.relative = relative_motion(base, in.target);
-  const std::array<Vec2, 2> tips{kin_.tips[0].pose_twist.position, kin_.tips[1].pose_twist.position};
+  const std::array<Vec2, 2> tips{kin.tips[0].pose_twist.position, kin.tips[1].pose_twist.position};
   out_.sequence = sequence_.update({in.time, in.in_contact, out_.relative, arm_ahead(in.target, tips)});
   const SequenceState& seq = out_.sequence;
 
@@ -106,7 +110,7 @@ const ControllerOutputs& CaptureController::step(const ControllerInputs& in) {
       if (seq.tracking_arm != 0 && seq.tracking_arm != 1) break;  // a restored state without one
       const auto arm = static_cast<std::size_t>(seq.tracking_arm);
       const PathTrackingResult track =
-          track_target_path(params_.tracking, kin_.tips[arm].pose_twist.position,
+          track_target_path(params_.tracking, kin.tips[arm].pose_twist.position,
                             in.target.position, in.target.velocity);
       v_d[arm] = track.hand_velocity;
       out_.confluence_point = track.confluence_point;
@@ -132,7 +136,7 @@ const ControllerOutputs& CaptureController::step(const ControllerInputs& in) {
 
   // phidot_d = J*^-1 (xdot_h^d - drift) (docs/MODEL.md §4): the drift carries the momentum the
   // impacts have given the robot.
-  const plant::GeneralizedJacobian g = model_.generalized_jacobian(kin_, in.qdot);
+  const plant::GeneralizedJacobian g = model_.generalized_jacobian(kin, in.qdot);
   const Eigen::PartialPivLU<JStar> lu(g.jstar);
   const double full_det = std::abs(lu.determinant());
   std::array<double, 2> block_det{};

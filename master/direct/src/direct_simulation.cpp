@@ -62,7 +62,8 @@ void DirectSimulation::sample() {
   control_in_.qdot = x.robot_qdot();
   control_in_.target = target;
   control_in_.time = signals_.time;
-  signals_.control = controller_.step(control_in_);
+  // The controller reads the model at the same state: the plant's evaluation serves it too.
+  signals_.control = controller_.step(control_in_, kin);
   inputs_.joint_torque = signals_.control.joint_torque;
 }
 

@@ -57,6 +57,11 @@ class CaptureController {
 
   // One discrete control step: samples the inputs, updates the sequence, returns torques.
   const ControllerOutputs& step(const ControllerInputs& in);
+  // The same step on the robot model already evaluated at (in.q, in.qdot) with the same plant
+  // parameters (RobotModel::evaluate or evaluate_control): the in-process engine passes the
+  // plant's own evaluation instead of a second one. The entries read are the same bits either
+  // way (tests/plant Kinematics.ControlEvaluationMatchesTheFullOneBitForBit).
+  const ControllerOutputs& step(const ControllerInputs& in, const plant::RobotKinematics& kin);
 
   const SequenceState& sequence_state() const { return sequence_.state(); }
   void set_sequence_state(const SequenceState& s) { sequence_.set_state(s); }
