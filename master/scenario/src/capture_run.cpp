@@ -1,8 +1,10 @@
 #include "dualcap/scenario/capture_run.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "dualcap/direct/capture_channels.hpp"
 
@@ -13,11 +15,11 @@ using direct::UnitSignal;
 }  // namespace
 
 CaptureMonitor::CaptureMonitor(const RunOptions& options, const OutcomeModel& model, double step,
-                               const PointObserver& points)
+                               PointObserver points)
     : summarizer_(options.rules, model),
       stop_when_decided_(options.stop_when_decided),
       last_time_(options.rules.end_time - 0.5 * step),  // half a step of slack: the point on the end time
-      points_(points) {}
+      points_(std::move(points)) {}
 
 void CaptureMonitor::on_start(std::span<const master::Channel> channels) {
   index_.clear();

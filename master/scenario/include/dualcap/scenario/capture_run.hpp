@@ -38,7 +38,7 @@ using PointObserver = std::function<void(const CapturePoint&)>;
 class CaptureMonitor final : public master::Observer {
  public:
   // `step`: the communication step; the last point judged is the one that lands on the end time.
-  CaptureMonitor(const RunOptions& options, const OutcomeModel& model, double step, const PointObserver& points);
+  CaptureMonitor(const RunOptions& options, const OutcomeModel& model, double step, PointObserver points);
 
   // Throws std::runtime_error naming a capture channel the simulation does not offer.
   void on_start(std::span<const master::Channel> channels) override;
@@ -55,7 +55,7 @@ class CaptureMonitor final : public master::Observer {
   RunSummarizer summarizer_;
   bool stop_when_decided_;
   double last_time_;
-  const PointObserver& points_;
+  PointObserver points_;
   std::vector<std::size_t> index_;  // channel of each capture channel, in capture_channel order
   plant::PlantState state_;         // the plant at point_time_
   double point_time_ = 0.0;
