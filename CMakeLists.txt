@@ -23,6 +23,18 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 if(DUALCAP_WERROR)
   add_compile_options(-Werror)
 endif()
+# Unity builds by default: CMake joins up to 8 sources of a target into one compilation, so each
+# header is parsed once per batch. A first Release build of everything takes 5 min instead of
+# 8 min 50 s on 2 cores. -DCMAKE_UNITY_BUILD=OFF suits incremental work (an edited file then
+# recompiles alone); the sources keep their file-local names unique within a target so that
+# both ways build. The sources are included into one another, so GCC's -Wsubobject-linkage,
+# meant for headers, would fire on every class that holds a file-local helper type.
+if(NOT DEFINED CMAKE_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON CACHE BOOL "Join each target's sources into batches (a faster first build)")
+endif()
+if(CMAKE_UNITY_BUILD AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wno-subobject-linkage>)
+endif()
 
 # ---- Dependencies: Debian 12 packages only; each failure names the package to install.
 function(dualcap_missing what package)

@@ -6,6 +6,9 @@ dualcap_add_test(contact_tests
     test_base_proximity.cpp
     test_no_allocation.cpp
   LIBS dualcap::contact)
+# test_no_allocation.cpp replaces the global operator new: in a unity build it is compiled on its own (GCC
+# would see the counting new and the library's delete in one file and warn of a mismatch).
+set_source_files_properties(test_no_allocation.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 # Timing of the per-step contact evaluation; run by hand, not a CTest test.
 find_package(benchmark QUIET CONFIG)

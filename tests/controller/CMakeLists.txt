@@ -9,6 +9,9 @@ dualcap_add_test(controller_robot_tests
   SOURCES test_generalized_jacobian.cpp test_rmrc.cpp test_servo.cpp test_no_allocation.cpp
           robot_fixtures.cpp
   LIBS dualcap::controller)
+# test_no_allocation.cpp replaces the global operator new: in a unity build it is compiled on its own (GCC
+# would see the counting new and the library's delete in one file and warn of a mismatch).
+set_source_files_properties(test_no_allocation.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 # Timing of CaptureController::step (not a CTest test).
 find_package(benchmark QUIET CONFIG)

@@ -12,3 +12,6 @@ target_compile_definitions(test_sweep_cli PRIVATE DUALCAP_EXE="$<TARGET_FILE:dua
 
 # Its own binary: it replaces the global operator new to count allocations.
 dualcap_add_test(test_sweep_allocation SOURCES test_allocation.cpp support.cpp LIBS dualcap::sweep)
+# test_allocation.cpp replaces the global operator new: in a unity build it is compiled on its own (GCC
+# would see the counting new and the library's delete in one file and warn of a mismatch).
+set_source_files_properties(test_allocation.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
