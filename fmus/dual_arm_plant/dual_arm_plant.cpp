@@ -36,7 +36,7 @@ DualArmPlant::DualArmPlant()
             "Maximum internal solver steps per communication step")
       .min(1).library_field("max_internal_steps");
   parameter("solver.order", order_, defaults.order,
-            "Method order, 0 = the solver's default (Adams 1-12, BDF 1-5, ERK 2-6 or 8)")
+            "Method order, 0 = the method's default (ERK: Bogacki-Shampine 3(2)); Adams 1-12, BDF 1-5, ERK 2-6 or 8")
       .min(0).max(12).library_field("order");
 
   for (int k = 0; k < plant::kArms; ++k) {

@@ -34,7 +34,15 @@ class ErkSolver final : public OdeSolver {
     check_arkode_setup(ERKStepSStolerances(mem, settings.relative_tolerance, settings.absolute_tolerance),
                 "ERKStepSStolerances");
     check_arkode_setup(ERKStepSetMaxNumSteps(mem, settings.max_internal_steps), "ERKStepSetMaxNumSteps");
-    if (settings.order > 0) check_arkode_setup(ERKStepSetOrder(mem, settings.order), "ERKStepSetOrder");
+    if (settings.order > 0) {
+      check_arkode_setup(ERKStepSetOrder(mem, settings.order), "ERKStepSetOrder");
+    } else {
+      // Bogacki-Shampine 3(2), first same as last: its last stage is f at the step's end, which
+      // the restart at the next communication point reuses for the kinematics. A 1 ms interval
+      // costs 4 right-hand sides (3 model evaluations) where Zonneveld 4(3) costs 6 (5), at the
+      // same printed accuracy of the coupling (docs/INTEGRATOR.md). Named, not ARKODE's default.
+      check_arkode_setup(ERKStepSetTableNum(mem, ARKODE_BOGACKI_SHAMPINE_4_2_3), "ERKStepSetTableNum");
+    }
     // No dense output is ever asked for: the steps end on tstop. A linear interpolant needs no
     // right-hand side at the end of each step, where a cubic one costs an extra evaluation.
     check_arkode_setup(ERKStepSetInterpolantDegree(mem, 1), "ERKStepSetInterpolantDegree");

@@ -106,7 +106,7 @@ void method_grid(benchmark::internal::Benchmark* b) {
   for (int tol : {6, 8, 10}) {
     b->Args({0, 0, tol});
     b->Args({1, 0, tol});
-    for (int order : {0, 5, 6, 8}) b->Args({2, order, tol});
+    for (int order : {0, 4, 5, 6, 8}) b->Args({2, order, tol});
   }
 }
 

@@ -81,8 +81,11 @@ Drift measure(IntegratorMethod method, bool torques) {
 
 TEST(Conservation, DefaultIntegratorKeepsMomentumUnderJointTorques) {
   const Drift d = measure(IntegratorSettings{}.method, true);
-  EXPECT_LT(d.robot_linear, 1e-9);
-  EXPECT_LT(d.robot_angular, 1e-9);
+  // Below the relative tolerance asked of each step, over 10^4 steps: Bogacki-Shampine drifts
+  // by 1.2e-9 (linear) and 5.0e-9 (angular) here, the order-4 table by 7e-12 and 2.4e-11
+  // (docs/INTEGRATOR.md). The free target's momentum is integrated exactly.
+  EXPECT_LT(d.robot_linear, IntegratorSettings{}.relative_tolerance);
+  EXPECT_LT(d.robot_angular, IntegratorSettings{}.relative_tolerance);
   EXPECT_LT(d.target_linear, 1e-9);
   EXPECT_LT(d.target_angular, 1e-9);
   EXPECT_GT(d.energy, 1e-2);         // the torques do work: the run is not frozen

@@ -86,6 +86,9 @@ TEST(DirectCase3, ASignalThatIsNotFiniteEndsTheRunNamingItAndTheTime) {
   // every sample before the capture monitor sees it.
   direct::Scenario scenario = direct::Scenario::paper(65.0, 7.0, 0.25);
   scenario.initial.target_velocity = {1e200, 0.0};
+  // The order-4 table integrates this start and a channel overflows; the default
+  // Bogacki-Shampine refuses it at t = 0 (test_run_checks.cpp), before any channel can.
+  scenario.integrator.order = 4;
   RunOptions options;
   options.rules.end_time = 1.0;
   try {

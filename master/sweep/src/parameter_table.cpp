@@ -199,7 +199,7 @@ void add_solver_rows(Rows& rows) {
   rows.system("plant.solver.max_steps", "", ValueKind::integer, "internal steps per communication step",
               [](const S& s) { return static_cast<double>(s.scenario.integrator.max_internal_steps); },
               [](S& s, double v) { s.scenario.integrator.max_internal_steps = static_cast<long>(v); });
-  rows.system("plant.solver.order", "", ValueKind::integer, "method order, 0: the backend's default",
+  rows.system("plant.solver.order", "", ValueKind::integer, "method order, 0: the method's default (ERK: Bogacki-Shampine 3(2))",
               [](const S& s) { return static_cast<double>(s.scenario.integrator.order); },
               [](S& s, double v) { s.scenario.integrator.order = static_cast<int>(v); });
 }

@@ -179,8 +179,15 @@ TEST_F(RunChecks, InfoOfASystemListsItsUndrivenInputs) {
 // ---- 5. non-finite values
 
 TEST_F(RunChecks, ANonFiniteTrajectoryValueEndsTheCaseKeepingTheRowsBefore) {
-  // The issue: --set target.vx=1e200 wrote inf into trajectory.csv, exit 0.
-  const Result r = dualcap({"case", "3", "--engine", "direct", "--no-figures", "--set", "plant.init.target.vx=1e200"});
+  // The issue: --set target.vx=1e200 wrote inf into trajectory.csv, exit 0. The default
+  // integrator (Bogacki-Shampine) refuses that start outright: its error estimate of a 1e200 m/s
+  // drift does not cancel in rounding, so the step shrinks to nothing at t = 0.
+  const Result refused = dualcap({"case", "3", "--engine", "direct", "--no-figures", "--set", "plant.init.target.vx=1e200"});
+  EXPECT_EQ(refused.exit_code, 1) << refused.err;
+  EXPECT_TRUE(contains(refused.err, "plant integration failed at t = 0.000000 s")) << refused.err;
+  // The order-4 table integrates it, and the channel that overflows ends the run.
+  const Result r = dualcap({"case", "3", "--engine", "direct", "--no-figures", "--set", "plant.init.target.vx=1e200",
+                            "--set", "plant.solver.order=4"});
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_TRUE(contains(r.err, " is inf at t = ")) << r.err;
   EXPECT_TRUE(contains(r.err, "the rows before it are kept")) << r.err;
