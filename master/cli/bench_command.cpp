@@ -21,6 +21,7 @@
 #include "dualcap/master/ssp/system_package.hpp"
 #include "dualcap/master/system/system.hpp"
 #include "dualcap/master/system/system_simulation.hpp"
+#include "dualcap/scenario/coupling_accuracy.hpp"
 #include "dualcap/scenario/direct_run.hpp"
 #include "dualcap/scenario/paper_cases.hpp"
 
@@ -146,8 +147,7 @@ int bench_main(std::span<const std::string_view> words) {
     return scenario::run_direct(s, options).steps;
   };
   direct::Scenario reference = base;
-  reference.integrator.relative_tolerance = 1e-11;
-  reference.integrator.absolute_tolerance = 1e-13;
+  reference.integrator = scenario::reference_integrator(reference.integrator, 1e-11);
 
   std::optional<FmuPath> fmu;
   if (!args.has("--skip-fmu")) {

@@ -206,6 +206,35 @@ INSTANTIATE_TEST_SUITE_P(AllMethods, EachMethod, ::testing::ValuesIn(kMethods),
                          [](const auto& info) { return method_name(info.param); });
 
 // Free flight of the target is exact for every method: constant velocity and spin.
+// Right-hand sides per 1 ms interval of the paper's motion (moving_start, torques held over
+// each step), after the first interval: the default table is first same as last, 4 per interval
+// (3 stages and the restart's evaluation with the new inputs); the order-4 table takes 6
+// (docs/INTEGRATOR.md).
+double rhs_per_interval(int order) {
+  const PlantParameters p = PlantParameters::paper();
+  IntegratorSettings settings;
+  settings.order = order;
+  PlantIntegrator it(p, settings);
+  it.reset(0.0, testing::moving_start(p));
+  EXPECT_TRUE(testing::run_steps(it, 10, true));
+  long evaluations = 0;
+  const int steps = 500;
+  for (int n = 0; n < steps; ++n) {
+    PlantInputs in;
+    in.joint_torque = testing::schedule_torque(it.time());
+    it.set_inputs(in);
+    const AdvanceResult r = it.advance(it.time() + kStep);
+    EXPECT_TRUE(r.ok) << r.message;
+    evaluations += r.rhs_evaluations;
+  }
+  return static_cast<double>(evaluations) / steps;
+}
+
+TEST(PlantIntegrator, DefaultErkTableTakesFourRightHandSidesPerInterval) {
+  EXPECT_EQ(rhs_per_interval(0), 4.0);
+  EXPECT_EQ(rhs_per_interval(4), 6.0);
+}
+
 TEST(PlantIntegrator, TargetFliesFreelyAndAcceleratesUnderItsWrench) {
   const PlantParameters p = PlantParameters::paper();
   PlantIntegrator it(p, IntegratorSettings{});

@@ -45,12 +45,18 @@ MetricErrors compare(const CouplingMetrics& ref, const CouplingMetrics& m) {
 direct::Scenario reference_of(direct::Scenario s, double controller_step, double tolerance) {
   s.communication_step = controller_step;
   s.contact_step = 0.0;
-  s.integrator.relative_tolerance = tolerance;
-  s.integrator.absolute_tolerance = tolerance * 1e-2;
+  s.integrator = reference_integrator(s.integrator, tolerance);
   return s;
 }
 
 }  // namespace
+
+plant::IntegratorSettings reference_integrator(plant::IntegratorSettings settings, double tolerance) {
+  settings.relative_tolerance = tolerance;
+  settings.absolute_tolerance = tolerance * 1e-2;
+  if (settings.method == plant::IntegratorMethod::arkode_erk) settings.order = 4;
+  return settings;
+}
 
 CouplingStudy measure_coupling_error(const direct::Scenario& scenario,
                                      const CouplingStudySettings& settings) {

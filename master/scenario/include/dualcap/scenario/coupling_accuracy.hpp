@@ -48,6 +48,11 @@ struct CouplingStudySettings {
   double end_time = 1.0;            // s; enough for the first impact and its aftermath
 };
 
+// The monolithic reference's integrator (the accuracy study's and `dualcap bench`'s (c)): the
+// given settings at `tolerance` (absolute 1e-2 of it), ERK with the order-4 table. At 1e-11 the
+// default order-3 table (docs/INTEGRATOR.md) takes twice the steps for the same reference.
+plant::IntegratorSettings reference_integrator(plant::IntegratorSettings settings, double tolerance);
+
 // Throws std::runtime_error when a run fails or never completes a first impact.
 CouplingStudy measure_coupling_error(const direct::Scenario& scenario,
                                      const CouplingStudySettings& settings);
