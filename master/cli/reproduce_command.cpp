@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 #include <ctime>
+#include <deque>
 #include <filesystem>
 #include <set>
 #include <memory>
@@ -72,13 +73,36 @@ void list_variants() {
   }
 }
 
-void draw(const char* script, std::vector<std::string> arguments, const char* what) {
-  const auto figures = sweep::run_figure_script(script, arguments);
-  if (!figures.made()) std::fprintf(stderr, "dualcap reproduce: %s: %s\n", what, figures.message.c_str());
-  if (figures.status == sweep::FigureRun::Status::failed) {
-    throw std::runtime_error(std::string(what) + ": the figure script failed");
+// The figure scripts run beside the next sweep: drawn one after the other they left a core idle
+// for about a minute of the main job. At most kPending at a time; all are waited for before
+// the report is written, and a failed one fails the command then.
+class FigureQueue {
+ public:
+  void draw(const char* script, const std::vector<std::string>& arguments, std::string what) {
+    if (pending_.size() >= kPending) finish_oldest();
+    pending_.push_back({sweep::start_figure_script(script, arguments), std::move(what)});
   }
-}
+  void finish_all() {
+    while (!pending_.empty()) finish_oldest();
+  }
+
+ private:
+  static constexpr std::size_t kPending = 2;
+  struct Pending {
+    sweep::FigureProcess process;
+    std::string what;
+  };
+  void finish_oldest() {
+    Pending oldest = std::move(pending_.front());
+    pending_.pop_front();
+    const sweep::FigureRun figures = oldest.process.wait();
+    if (!figures.made()) std::fprintf(stderr, "dualcap reproduce: %s: %s\n", oldest.what.c_str(), figures.message.c_str());
+    if (figures.status == sweep::FigureRun::Status::failed) {
+      throw std::runtime_error(oldest.what + ": the figure script failed");
+    }
+  }
+  std::deque<Pending> pending_;
+};
 
 struct Plan {
   fs::path out;
@@ -105,7 +129,7 @@ sweep::SweepSettings sweep_settings(const Plan& plan, const fs::path& dir, std::
 // The default reading's grid, each cell `draws` times under the start's uncertainty; the
 // per-cell sweep and its maps in DIR/probability/.
 reproduction::ProbabilityMaps run_probability_maps(const Plan& plan, const sweep::GridDesign& grid, std::size_t draws,
-                                                   bool report_only) {
+                                                   bool report_only, FigureQueue& figures) {
   const fs::path dir = plan.out / "probability";
   reproduction::ProbabilityMaps maps;
   maps.per_cell = draws;
@@ -120,14 +144,14 @@ reproduction::ProbabilityMaps run_probability_maps(const Plan& plan, const sweep
     std::printf("reproduce: probability maps: %zu runs (%zu failed) in %.1f s with %u jobs\n", r.ran + r.already_done,
                 r.failed, r.wall_seconds, r.jobs);
     std::fflush(stdout);
-    if (plan.figures) draw("probability_maps.py", {r.table.string(), "--out", dir.string()}, "probability maps");
+    if (plan.figures) figures.draw("probability_maps.py", {r.table.string(), "--out", dir.string()}, "probability maps");
   }
   maps.results = reproduction::read_sweep_results(dir / "sweep.csv");
   return maps;
 }
 
 // One variant's sweep (and cases); returns its wall time.
-double run_variant(const Plan& plan, const reproduction::Variant& variant) {
+double run_variant(const Plan& plan, const reproduction::Variant& variant, FigureQueue& figures) {
   const fs::path dir = plan.out / variant.name;
   const auto assignments = sweep::parse_assignments(variant.assignments);
   sweep::SweepSettings settings = sweep_settings(plan, dir, plan.design);
@@ -138,7 +162,7 @@ double run_variant(const Plan& plan, const reproduction::Variant& variant) {
   std::printf("reproduce: %s: %zu runs (%zu failed, %zu already done) in %.1f s with %u jobs\n", variant.name.c_str(),
               r.ran + r.already_done, r.failed, r.already_done, r.wall_seconds, r.jobs);
   std::fflush(stdout);
-  if (plan.figures) draw("outcome_maps.py", {r.table.string(), "--out", dir.string()}, variant.name.c_str());
+  if (plan.figures) figures.draw("outcome_maps.py", {r.table.string(), "--out", dir.string()}, variant.name);
   if (variant.with_cases && plan.cases) {
     for (const scenario::PaperCase& paper : scenario::kPaperCases) {
       sweep::CaseSettings c;
@@ -154,7 +178,7 @@ double run_variant(const Plan& plan, const reproduction::Variant& variant) {
                   scenario::to_string(report.summary.verdict.outcome), report.summary.verdict.time,
                   scenario::to_string(paper.paper_outcome));
       std::fflush(stdout);
-      if (plan.figures) draw("case_figures.py", {c.out_dir.string()}, variant.name.c_str());
+      if (plan.figures) figures.draw("case_figures.py", {c.out_dir.string()}, variant.name + " case " + std::to_string(paper.number));
     }
   }
   return r.wall_seconds;
@@ -215,9 +239,10 @@ int reproduce_main(std::span<const std::string_view> words) {
   plan.figures = !args.has("--no-figures");
   plan.progress = progress_mode(args);
 
+  FigureQueue figures;
   std::vector<reproduction::VariantResult> results;
   for (const reproduction::Variant& variant : variants) {
-    const double wall = args.has("--report-only") ? 0.0 : run_variant(plan, variant);
+    const double wall = args.has("--report-only") ? 0.0 : run_variant(plan, variant, figures);
     results.push_back(reproduction::evaluate(variant, reproduction::read_sweep_results(plan.out / variant.name / "sweep.csv"), wall));
   }
   reproduction::ReportContext context{plan.engine.name, utc_now(),
@@ -226,8 +251,9 @@ int reproduce_main(std::span<const std::string_view> words) {
                                       plan.jobs, std::nullopt};
   if (!args.has("--no-probability-maps")) {
     const std::size_t draws = whole_number(args, "--draws", 1).value_or(16);
-    context.probability = run_probability_maps(plan, *grid, draws, args.has("--report-only"));
+    context.probability = run_probability_maps(plan, *grid, draws, args.has("--report-only"), figures);
   }
+  figures.finish_all();
   const fs::path report = plan.out / "REPRODUCTION.md";
   fs::create_directories(plan.out);
   master::write_file_atomically(report, reproduction::reproduction_report(context, results));

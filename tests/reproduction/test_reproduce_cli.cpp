@@ -3,6 +3,7 @@
 // on the written tables), what we get for the cases, --report-only, and its refusals.
 #include <gtest/gtest.h>
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -112,6 +113,38 @@ TEST(ReproduceCommand, SweepsCasesAndAReportThatMatchesTheTables) {
                                  dir.path());
   EXPECT_NE(reuse.exit_code, 0);
   EXPECT_EQ(support::lines_of(support::read_text(out / "table2" / "sweep.csv")).size(), 28u);
+}
+
+// The figure scripts run beside the next sweep, and every one has ended before the command does:
+// stand-in scripts (DUALCAP_FIGURES_DIR) that take a while and then leave a mark.
+TEST(ReproduceCommand, EveryFigureScriptEndsBeforeTheCommandAndAFailedOneFailsIt) {
+  ScratchDir dir("reproduce-figures");
+  support::write_text(dir / "one.grid",
+                      "controller.control.tracking_angle = 65\ncontroller.control.speed_ratio = 7\nV_h = 0.25\n");
+  std::filesystem::create_directories(dir / "scripts");
+  const std::string marks = "import os, sys, time\ntime.sleep(0.3)\nopen(os.path.join(sys.argv[-1], 'drawn-by-' + os.path.basename(sys.argv[0])), 'w').close()\n";
+  support::write_text(dir / "scripts" / "outcome_maps.py", marks);
+  support::write_text(dir / "scripts" / "case_figures.py", marks);
+  support::write_text(dir / "scripts" / "probability_maps.py", marks);
+  const std::map<std::string, std::string> env{{"DUALCAP_FIGURES_DIR", (dir / "scripts").string()}};
+  const std::vector<std::string> args{"reproduce", "--grid", "one.grid", "--variants", "baseline", "--engine", "direct",
+                                      "--draws", "1", "--progress", "none", "--out", "out"};
+  const auto r = support::run_process(DUALCAP_EXE, args, dir.path(), env);
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const auto out = dir / "out";
+  EXPECT_TRUE(std::filesystem::exists(out / "table2" / "drawn-by-outcome_maps.py"));
+  for (const char* c : {"case1", "case2", "case3"}) {
+    EXPECT_TRUE(std::filesystem::exists(out / "table2" / c / "drawn-by-case_figures.py")) << c;
+  }
+  EXPECT_TRUE(std::filesystem::exists(out / "probability" / "drawn-by-probability_maps.py"));
+
+  support::write_text(dir / "scripts" / "case_figures.py", "raise SystemExit(1)\n");
+  std::vector<std::string> again = args;
+  again.back() = "out2";
+  const auto failed = support::run_process(DUALCAP_EXE, again, dir.path(), env);
+  EXPECT_EQ(failed.exit_code, 1) << failed.out << failed.err;
+  EXPECT_NE(failed.err.find("table2 case 1: the figure script failed"), std::string::npos) << failed.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out2" / "REPRODUCTION.md"));
 }
 
 TEST(ReproduceCommand, RefusesBadInputWithOneMessage) {

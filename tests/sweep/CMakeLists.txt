@@ -3,6 +3,7 @@
 dualcap_add_test(test_sweep
   SOURCES test_parameter_table.cpp test_grid.cpp test_shard.cpp test_monte_carlo.cpp
           test_trajectory.cpp test_sweep_runner.cpp test_merge.cpp test_fmu_engine.cpp test_system_names.cpp
+          test_figures.cpp
           support.cpp
   LIBS dualcap::sweep)
 

@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
+#include <utility>
 #include <vector>
 
 extern char** environ;
@@ -23,15 +24,67 @@ std::string python_interpreter() {
   return "/usr/bin/python3";
 }
 
+FigureProcess::FigureProcess(FigureProcess&& other) noexcept
+    : pid_(std::exchange(other.pid_, -1)), script_(std::move(other.script_)), result_(std::move(other.result_)) {}
+
+FigureProcess& FigureProcess::operator=(FigureProcess&& other) noexcept {
+  if (this != &other) {
+    reap();
+    pid_ = std::exchange(other.pid_, -1);
+    script_ = std::move(other.script_);
+    result_ = std::move(other.result_);
+  }
+  return *this;
+}
+
+FigureProcess::~FigureProcess() { reap(); }
+
+// A script nobody asked about any more (an error ended the run): no zombie, and no message to build.
+void FigureProcess::reap() noexcept {
+  if (pid_ < 0) return;
+  int status = 0;
+  while (waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+  }
+  pid_ = -1;
+}
+
+FigureRun FigureProcess::wait() {
+  if (pid_ < 0) return result_;
+  int status = 0;
+  while (waitpid(pid_, &status, 0) < 0) {
+    if (errno != EINTR) {
+      pid_ = -1;
+      result_ = {FigureRun::Status::failed, "figures: waiting for " + script_ + " failed: " + std::strerror(errno)};
+      return result_;
+    }
+  }
+  pid_ = -1;
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
+    result_ = {FigureRun::Status::made, {}};
+  } else if (WIFEXITED(status) && WEXITSTATUS(status) == 3) {
+    result_ = {FigureRun::Status::skipped,
+               "figures skipped: " + python_interpreter() + " has no matplotlib (install the Debian package python3-matplotlib)"};
+  } else {
+    result_ = {FigureRun::Status::failed, "figures failed: " + script_ + " exited with status " +
+                                              std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status))};
+  }
+  return result_;
+}
+
 FigureRun run_figure_script(const std::string& script, std::span<const std::string> arguments) {
+  return start_figure_script(script, arguments).wait();
+}
+
+FigureProcess start_figure_script(const std::string& script, std::span<const std::string> arguments) {
   const std::string python = python_interpreter();
   const std::filesystem::path path = figures_directory() / script;
   if (access(python.c_str(), X_OK) != 0) {
-    return {FigureRun::Status::skipped, "figures skipped: no Python interpreter at " + python +
-                       " (install python3 and python3-matplotlib, or set DUALCAP_PYTHON)"};
+    return FigureProcess({FigureRun::Status::skipped, "figures skipped: no Python interpreter at " + python +
+                                                          " (install python3 and python3-matplotlib, or set DUALCAP_PYTHON)"});
   }
   if (!std::filesystem::exists(path)) {
-    return {FigureRun::Status::skipped, "figures skipped: " + path.string() + " not found (set DUALCAP_FIGURES_DIR)"};
+    return FigureProcess(
+        {FigureRun::Status::skipped, "figures skipped: " + path.string() + " not found (set DUALCAP_FIGURES_DIR)"});
   }
   std::vector<std::string> words{python, path.string()};
   words.insert(words.end(), arguments.begin(), arguments.end());
@@ -40,18 +93,9 @@ FigureRun run_figure_script(const std::string& script, std::span<const std::stri
   argv.push_back(nullptr);
   pid_t pid = 0;
   if (const int error = posix_spawn(&pid, python.c_str(), nullptr, nullptr, argv.data(), environ); error != 0) {
-    return {FigureRun::Status::skipped, "figures skipped: cannot start " + python + ": " + std::strerror(error)};
+    return FigureProcess({FigureRun::Status::skipped, "figures skipped: cannot start " + python + ": " + std::strerror(error)});
   }
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) return {FigureRun::Status::failed, "figures: waiting for " + script + " failed: " + std::strerror(errno)};
-  }
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return {FigureRun::Status::made, {}};
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 3) {
-    return {FigureRun::Status::skipped, "figures skipped: " + python + " has no matplotlib (install the Debian package python3-matplotlib)"};
-  }
-  return {FigureRun::Status::failed, "figures failed: " + script + " exited with status " +
-                     std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status))};
+  return FigureProcess(pid, script);
 }
 
 }  // namespace dualcap::sweep

@@ -4,6 +4,8 @@
 // source tree this binary was built from.
 #pragma once
 
+#include <sys/types.h>
+
 #include <filesystem>
 #include <span>
 #include <string>
@@ -24,9 +26,34 @@ struct FigureRun {
 [[nodiscard]] std::filesystem::path figures_directory();
 [[nodiscard]] std::string python_interpreter();
 
-// Runs `python SCRIPT ARGS...` (no shell) and waits. A missing interpreter or script, or a script
-// that exits 3 (matplotlib missing: the scripts check), is `skipped`; any other exit status is
+// A figure script started and not yet waited for, so that the caller can go on (reproduce runs
+// the next sweep while matplotlib draws the last one). Destroying it waits for the script.
+class FigureProcess {
+ public:
+  explicit FigureProcess(FigureRun not_started) : result_(std::move(not_started)) {}
+  FigureProcess(pid_t pid, std::string script) : pid_(pid), script_(std::move(script)) {}
+  FigureProcess(FigureProcess&& other) noexcept;
+  FigureProcess& operator=(FigureProcess&& other) noexcept;
+  FigureProcess(const FigureProcess&) = delete;
+  FigureProcess& operator=(const FigureProcess&) = delete;
+  ~FigureProcess();
+
+  // The script's outcome; waits for it the first time, returns the same afterwards.
+  [[nodiscard]] FigureRun wait();
+
+ private:
+  void reap() noexcept;
+  pid_t pid_ = -1;  // -1: not running (never started, or waited for)
+  std::string script_;
+  FigureRun result_;
+};
+
+// Starts `python SCRIPT ARGS...` (no shell). A missing interpreter or script, or a script that
+// exits 3 (matplotlib missing: the scripts check), is `skipped`; any other exit status is
 // `failed`; the script's own output goes to this process's stdout/stderr.
+[[nodiscard]] FigureProcess start_figure_script(const std::string& script, std::span<const std::string> arguments);
+
+// start_figure_script, then wait.
 [[nodiscard]] FigureRun run_figure_script(const std::string& script, std::span<const std::string> arguments);
 
 }  // namespace dualcap::sweep
