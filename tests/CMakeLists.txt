@@ -2,12 +2,19 @@ include(GoogleTest)
 
 # dualcap_add_test(NAME SOURCES a.cpp b.cpp LIBS x y): one GoogleTest executable, its cases
 # registered with CTest one by one.
+# COST: CTest starts the costlier tests first under -j (a fresh tree has no timings of its own);
+# the executables' end-to-end tests, which take tens of seconds, would otherwise come last and
+# run alone on one core.
 function(dualcap_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "COST" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main Threads::Threads)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/support)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${name}")
+  set(properties LABELS "${name}")
+  if(ARG_COST)
+    list(APPEND properties COST ${ARG_COST})
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
 endfunction()
 
 # The FMI 2.0 / SSP 1.0 XML schemas are not part of the repository. A folder holding fmi2/ and

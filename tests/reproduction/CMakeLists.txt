@@ -7,7 +7,7 @@ dualcap_add_test(test_reproduction
 target_include_directories(test_reproduction PRIVATE ${sweep_support})
 target_compile_definitions(test_reproduction PRIVATE DUALCAP_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/master/sweep/examples")
 
-dualcap_add_test(test_reproduce_cli SOURCES test_reproduce_cli.cpp ${sweep_support}/support.cpp LIBS dualcap::reproduction)
+dualcap_add_test(test_reproduce_cli COST 100 SOURCES test_reproduce_cli.cpp ${sweep_support}/support.cpp LIBS dualcap::reproduction)
 target_include_directories(test_reproduce_cli PRIVATE ${sweep_support})
 add_dependencies(test_reproduce_cli dualcap)
 target_compile_definitions(test_reproduce_cli PRIVATE DUALCAP_EXE="$<TARGET_FILE:dualcap>")

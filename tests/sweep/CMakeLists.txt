@@ -7,7 +7,7 @@ dualcap_add_test(test_sweep
           support.cpp
   LIBS dualcap::sweep)
 
-dualcap_add_test(test_sweep_cli SOURCES test_cli.cpp support.cpp LIBS dualcap::sweep)
+dualcap_add_test(test_sweep_cli COST 50 SOURCES test_cli.cpp support.cpp LIBS dualcap::sweep)
 add_dependencies(test_sweep_cli dualcap)
 target_compile_definitions(test_sweep_cli PRIVATE DUALCAP_EXE="$<TARGET_FILE:dualcap>")
 
