@@ -39,26 +39,32 @@ FigureProcess& FigureProcess::operator=(FigureProcess&& other) noexcept {
 
 FigureProcess::~FigureProcess() { reap(); }
 
+namespace {
+
+// waitpid through interruptions; false (errno set) when the child cannot be waited for.
+bool wait_for_exit(pid_t pid, int& status) noexcept {
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 // A script nobody asked about any more (an error ended the run): no zombie, and no message to build.
 void FigureProcess::reap() noexcept {
   if (pid_ < 0) return;
   int status = 0;
-  while (waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
-  }
-  pid_ = -1;
+  (void)wait_for_exit(std::exchange(pid_, -1), status);
 }
 
 FigureRun FigureProcess::wait() {
   if (pid_ < 0) return result_;
   int status = 0;
-  while (waitpid(pid_, &status, 0) < 0) {
-    if (errno != EINTR) {
-      pid_ = -1;
-      result_ = {FigureRun::Status::failed, "figures: waiting for " + script_ + " failed: " + std::strerror(errno)};
-      return result_;
-    }
+  if (!wait_for_exit(std::exchange(pid_, -1), status)) {
+    result_ = {FigureRun::Status::failed, "figures: waiting for " + script_ + " failed: " + std::strerror(errno)};
+    return result_;
   }
-  pid_ = -1;
   if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
     result_ = {FigureRun::Status::made, {}};
   } else if (WIFEXITED(status) && WEXITSTATUS(status) == 3) {
