@@ -25,7 +25,9 @@
 #include <cmath>
 
 #include <Eigen/Cholesky>
-#include <Eigen/LU>
+#include <Eigen/LU>  // the 3x3 block determinants
+
+#include "fixed_lu.hpp"
 
 namespace dualcap::controller {
 
@@ -52,7 +54,7 @@ double damping_squared(double manipulability, double threshold, double lambda0) 
 // task rows: phidot = J*^T (J* J*^T + diag(l1^2 I3, l2^2 I3))^-1 rhs. Then J* phidot =
 // rhs - Lambda y, so an undamped arm still gets its command exactly; the matrix is positive
 // definite whenever the undamped arms' rows are independent. No allocation (fixed sizes).
-plant::JointVector resolve_joint_rates(const JStar& jstar, const Eigen::PartialPivLU<JStar>& lu,
+plant::JointVector resolve_joint_rates(const JStar& jstar, const detail::FixedLu<6>& lu,
                                        const Twist6& rhs, const std::array<double, 2>& lambda_sq,
                                        double fallback_lambda_sq) {
   if (lambda_sq[0] == 0.0 && lambda_sq[1] == 0.0) {
@@ -137,7 +139,7 @@ const ControllerOutputs& CaptureController::step(const ControllerInputs& in, con
   // phidot_d = J*^-1 (xdot_h^d - drift) (docs/MODEL.md §4): the drift carries the momentum the
   // impacts have given the robot.
   const plant::GeneralizedJacobian g = model_.generalized_jacobian(kin, in.qdot);
-  const Eigen::PartialPivLU<JStar> lu(g.jstar);
+  const detail::FixedLu<6> lu(g.jstar);  // Eigen's PartialPivLU bit for bit, at fixed size
   const double full_det = std::abs(lu.determinant());
   std::array<double, 2> block_det{};
   for (int k = 0; k < 2; ++k) {

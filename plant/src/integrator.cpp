@@ -43,10 +43,12 @@ struct RhsContext {
   // right-hand side at the end of every interval (its fn for a next internal step) with the old
   // inputs; the outputs published at the communication point need the model at that state, and
   // the restart there evaluates the right-hand side again with the new inputs. The kinematics
-  // are the same bits each time, only the accelerations differ: one evaluation serves all three.
+  // are the same bits each time, only the accelerations differ: one evaluation serves all three,
+  // and one factor of its H the two solves.
   const RobotKinematics& kinematics_at(const RobotVector& q, const RobotVector& qdot) {
     if (!kinematics_valid || !same_bits(q, kinematics_q) || !same_bits(qdot, kinematics_qdot)) {
       model->evaluate(q, qdot, kinematics);
+      factor = model->factor_mass_matrix(kinematics);
       kinematics_q = q;
       kinematics_qdot = qdot;
       kinematics_valid = true;
@@ -57,6 +59,7 @@ struct RhsContext {
     return std::memcmp(a.data(), b.data(), sizeof(double) * kRobotDof) == 0;
   }
   RobotKinematics kinematics;
+  MassMatrixFactor factor;  // of kinematics.mass_matrix
   RobotVector kinematics_q = RobotVector::Zero();
   RobotVector kinematics_qdot = RobotVector::Zero();
   bool kinematics_valid = false;
@@ -64,8 +67,10 @@ struct RhsContext {
 
 // Eq. (1) for the robot and the free target, the kinematics at the state given.
 void plant_accelerations(const RobotModel& model, const PlantInputs& inputs,
-                         const RobotKinematics& kin, PlantVector& qddot) {
-  qddot.head<kRobotDof>() = model.forward_dynamics(kin, inputs.joint_torque, inputs.tip_wrench);
+                         const RobotKinematics& kin, const MassMatrixFactor& factor,
+                         PlantVector& qddot) {
+  qddot.head<kRobotDof>() =
+      model.forward_dynamics(kin, factor, inputs.joint_torque, inputs.tip_wrench);
   qddot.tail<3>() = target_acceleration(model.parameters().target, inputs.target_wrench);
 }
 
@@ -80,7 +85,7 @@ int plant_rhs(double t, N_Vector y, N_Vector ydot, void* user_data) {
     inputs = &ctx.law_inputs;
   }
   const RobotKinematics& kin = ctx.kinematics_at(ctx.state.robot_q(), ctx.state.robot_qdot());
-  plant_accelerations(*ctx.model, *inputs, kin, ctx.qddot);
+  plant_accelerations(*ctx.model, *inputs, kin, ctx.factor, ctx.qddot);
   Eigen::Map<Eigen::Matrix<double, kStateSize, 1>> out(N_VGetArrayPointer(ydot));
   out.head<kPlantDof>() = ctx.state.qdot;
   out.tail<kPlantDof>() = ctx.qddot;
@@ -127,7 +132,7 @@ void plant_derivative(const RobotModel& model, const PlantInputs& inputs, const 
   const RobotVector q = state.robot_q();
   const RobotVector qdot = state.robot_qdot();
   model.evaluate(q, qdot, scratch);
-  plant_accelerations(model, inputs, scratch, qddot);
+  plant_accelerations(model, inputs, scratch, model.factor_mass_matrix(scratch), qddot);
 }
 
 struct PlantIntegrator::Impl {

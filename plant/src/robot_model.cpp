@@ -137,7 +137,32 @@ void RobotModel::evaluate_control(const RobotVector& q, const RobotVector& qdot,
   evaluate_model<false>(params_, q, qdot, chain, out);
 }
 
+MassMatrixFactor RobotModel::factor_mass_matrix(const RobotKinematics& kin) const {
+  // H is an arrow (evaluate(): a link moves with the base and its own arm only),
+  //   H = [H_b H_b1 H_b2; H_b1^T H_1 0; H_b2^T 0 H_2],
+  // so each arm's 3x3 block is eliminated onto the base (Schur complement): three closed-form
+  // 3x3 inverses (the blocks are symmetric positive definite and well scaled: kg m^2) instead
+  // of one pivoting 9x9 LDLT, no fill-in, no allocation.
+  const RobotMatrix& h = kin.mass_matrix;
+  MassMatrixFactor f;
+  Eigen::Matrix3d schur = h.topLeftCorner<3, 3>();
+  for (int k = 0; k < kArms; ++k) {
+    const int a = index::arm(k);
+    f.arm_inverse[k] = h.block<3, 3>(a, a).inverse();
+    f.arm_coupling[k].noalias() = f.arm_inverse[k] * h.block<3, 3>(a, 0);
+    schur.noalias() -= h.block<3, 3>(0, a) * f.arm_coupling[k];
+  }
+  f.schur_inverse = schur.inverse();
+  return f;
+}
+
 RobotVector RobotModel::forward_dynamics(const RobotKinematics& kin,
+                                         const JointVector& joint_torque,
+                                         const std::array<Wrench2, kArms>& tip_wrench) const {
+  return forward_dynamics(kin, factor_mass_matrix(kin), joint_torque, tip_wrench);
+}
+
+RobotVector RobotModel::forward_dynamics(const RobotKinematics& kin, const MassMatrixFactor& f,
                                          const JointVector& joint_torque,
                                          const std::array<Wrench2, kArms>& tip_wrench) const {
   // Eq. (1) with the errata of docs/MODEL.md §1.1: H qddot + c = [0; tau] + sum_k J_tip^kT [f; n].
@@ -150,28 +175,19 @@ RobotVector RobotModel::forward_dynamics(const RobotKinematics& kin,
   }
   const RobotVector rhs = generalized_force - kin.velocity_terms;
 
-  // H is an arrow (evaluate(): a link moves with the base and its own arm only),
-  //   H = [H_b H_b1 H_b2; H_b1^T H_1 0; H_b2^T 0 H_2],
-  // so each arm's 3x3 block is eliminated onto the base (Schur complement): three closed-form
-  // 3x3 inverses (the blocks are symmetric positive definite and well scaled: kg m^2) instead
-  // of one pivoting 9x9 LDLT, no fill-in, no allocation.
+  // The factor's elimination applied to rhs: the base first, then each arm.
   const RobotMatrix& h = kin.mass_matrix;
-  Eigen::Matrix3d schur = h.topLeftCorner<3, 3>();
   Eigen::Vector3d base_rhs = rhs.head<3>();
-  std::array<Eigen::Matrix3d, kArms> arm_coupling;  // H_k^-1 H_bk^T
-  std::array<Eigen::Vector3d, kArms> arm_free;      // H_k^-1 rhs_k
+  std::array<Eigen::Vector3d, kArms> arm_free;  // H_k^-1 rhs_k
   for (int k = 0; k < kArms; ++k) {
     const int a = index::arm(k);
-    const Eigen::Matrix3d arm_inverse = h.block<3, 3>(a, a).inverse();
-    arm_coupling[k].noalias() = arm_inverse * h.block<3, 3>(a, 0);
-    arm_free[k].noalias() = arm_inverse * rhs.segment<3>(a);
-    schur.noalias() -= h.block<3, 3>(0, a) * arm_coupling[k];
+    arm_free[k].noalias() = f.arm_inverse[k] * rhs.segment<3>(a);
     base_rhs.noalias() -= h.block<3, 3>(0, a) * arm_free[k];
   }
   RobotVector qddot;
-  qddot.head<3>().noalias() = schur.inverse() * base_rhs;
+  qddot.head<3>().noalias() = f.schur_inverse * base_rhs;
   for (int k = 0; k < kArms; ++k) {
-    qddot.segment<3>(index::arm(k)) = arm_free[k] - arm_coupling[k] * qddot.head<3>();
+    qddot.segment<3>(index::arm(k)) = arm_free[k] - f.arm_coupling[k] * qddot.head<3>();
   }
   return qddot;
 }

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
@@ -119,6 +121,33 @@ TEST(Dynamics, ForwardDynamicsSatisfiesLagrangesEquations) {
         << "trial " << trial << " residual " << residual.transpose();
     // c of Eq. (1) is exactly the velocity part of Lagrange's equations.
     EXPECT_LT((kin.velocity_terms - (hdot * qdot - dtdq)).norm(), 1e-9 * (1.0 + dtdq.norm()));
+  }
+}
+
+// The integrator factors H once per state and solves at it for each set of inputs (its end-of-
+// interval and restart evaluations): that must be the one-shot solve to the bit, and exact.
+TEST(Dynamics, OneFactorOfHServesEverySolveAtItsStateBitForBit) {
+  const RobotModel model(PlantParameters::paper());
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 50; ++trial) {
+    RobotKinematics kin;
+    model.evaluate(random_configuration(rng), random_rates(rng, 2.0), kin);
+    const MassMatrixFactor factor = model.factor_mass_matrix(kin);
+    for (int inputs = 0; inputs < 3; ++inputs) {
+      const JointVector tau = random_torques(rng);
+      const auto wrench = random_wrenches(rng);
+      const RobotVector shared = model.forward_dynamics(kin, factor, tau, wrench);
+      const RobotVector one_shot = model.forward_dynamics(kin, tau, wrench);
+      ASSERT_EQ(std::memcmp(shared.data(), one_shot.data(), sizeof(double) * kRobotDof), 0)
+          << "trial " << trial << " inputs " << inputs;
+      RobotVector force = -kin.velocity_terms;
+      force.tail<kArmDof>() += tau;
+      for (int k = 0; k < kArms; ++k) {
+        force += kin.tips[k].jacobian.transpose() *
+                 Eigen::Vector3d(wrench[k].force.x(), wrench[k].force.y(), wrench[k].moment);
+      }
+      EXPECT_LT((kin.mass_matrix * shared - force).norm(), 1e-11 * (1.0 + force.norm()));
+    }
   }
 }
 

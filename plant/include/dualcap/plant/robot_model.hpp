@@ -45,6 +45,15 @@ struct GeneralizedJacobian {
   Eigen::Matrix<double, 6, 1> drift = Eigen::Matrix<double, 6, 1>::Zero();
 };
 
+// H of Eq. (1) factored by its arrow structure: what a solve needs of H alone, so that several
+// right-hand sides at one state share it (the integrator's end-of-interval evaluation and its
+// restart at the communication point, which differ in the inputs only).
+struct MassMatrixFactor {
+  std::array<Eigen::Matrix3d, kArms> arm_inverse{};   // H_k^-1
+  std::array<Eigen::Matrix3d, kArms> arm_coupling{};  // H_k^-1 H_bk^T
+  Eigen::Matrix3d schur_inverse = Eigen::Matrix3d::Identity();  // (H_b - sum_k H_bk H_k^-1 H_bk^T)^-1
+};
+
 class RobotModel {
  public:
   explicit RobotModel(const PlantParameters& params);  // validates, throws std::invalid_argument
@@ -59,8 +68,13 @@ class RobotModel {
   void evaluate_control(const RobotVector& q, const RobotVector& qdot, RobotKinematics& out) const;
 
   // Eq. (1) solved for the robot accelerations: each arm block of H eliminated onto the base
-  // (Schur complement, closed-form 3x3 inverses; robot_model.cpp).
+  // (Schur complement, closed-form 3x3 inverses; robot_model.cpp). With a factor of kin's H,
+  // the solve alone; the same bits either way.
+  MassMatrixFactor factor_mass_matrix(const RobotKinematics& kin) const;
   RobotVector forward_dynamics(const RobotKinematics& kin, const JointVector& joint_torque,
+                               const std::array<Wrench2, kArms>& tip_wrench) const;
+  RobotVector forward_dynamics(const RobotKinematics& kin, const MassMatrixFactor& factor,
+                               const JointVector& joint_torque,
                                const std::array<Wrench2, kArms>& tip_wrench) const;
 
   // Summed over the bodies from their own velocities (not from H): linear, and angular about
