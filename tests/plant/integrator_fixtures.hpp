@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cmath>
+#include <type_traits>
 
 #include "dualcap/plant/integrator.hpp"
 
@@ -32,7 +33,8 @@ inline PlantState moving_start(const PlantParameters& p) {
 }
 
 // Runs `steps` communication steps from the integrator's current time; returns false on the
-// first failed advance().
+// first failed advance(). `observe` sees the integrator after each step, and the step's
+// AdvanceResult if it takes one.
 template <typename Observer>
 bool run_steps(PlantIntegrator& integrator, int steps, bool torques, Observer&& observe) {
   for (int n = 0; n < steps; ++n) {
@@ -41,7 +43,11 @@ bool run_steps(PlantIntegrator& integrator, int steps, bool torques, Observer&& 
     integrator.set_inputs(in);
     const AdvanceResult r = integrator.advance(integrator.time() + kStep);
     if (!r.ok) return false;
-    observe(integrator);
+    if constexpr (std::is_invocable_v<Observer, const PlantIntegrator&, const AdvanceResult&>) {
+      observe(integrator, r);
+    } else {
+      observe(integrator);
+    }
   }
   return true;
 }

@@ -219,14 +219,9 @@ double rhs_per_interval(int order) {
   EXPECT_TRUE(testing::run_steps(it, 10, true));
   long evaluations = 0;
   const int steps = 500;
-  for (int n = 0; n < steps; ++n) {
-    PlantInputs in;
-    in.joint_torque = testing::schedule_torque(it.time());
-    it.set_inputs(in);
-    const AdvanceResult r = it.advance(it.time() + kStep);
-    EXPECT_TRUE(r.ok) << r.message;
+  EXPECT_TRUE(testing::run_steps(it, steps, true, [&](const PlantIntegrator&, const AdvanceResult& r) {
     evaluations += r.rhs_evaluations;
-  }
+  }));
   return static_cast<double>(evaluations) / steps;
 }
 

@@ -13,16 +13,16 @@
 #include <thread>
 #include <vector>
 
-#include "support.hpp"
 #include "support/run_process.hpp"
 #include "support/scratch_dir.hpp"
 
 namespace testing_support = dualcap::master::testing;
-namespace sweep_support = dualcap::sweep::support;
 
 namespace {
 
 using namespace std::chrono_literals;
+using testing_support::data_rows;
+using testing_support::wait_for;
 
 // The pids of the `dualcap sweep-child` processes that `parent` started (from /proc).
 std::vector<int> children_of(int parent) {
@@ -39,22 +39,6 @@ std::vector<int> children_of(int parent) {
     }
   }
   return pids;
-}
-
-template <class Condition>
-bool wait_for(Condition condition, std::chrono::seconds limit = 60s) {
-  const auto end = std::chrono::steady_clock::now() + limit;
-  while (!condition()) {
-    if (std::chrono::steady_clock::now() > end) return false;
-    std::this_thread::sleep_for(10ms);
-  }
-  return true;
-}
-
-std::size_t data_rows(const std::filesystem::path& table) {
-  if (!std::filesystem::exists(table)) return 0;
-  const auto lines = sweep_support::lines_of(sweep_support::read_text(table));
-  return lines.empty() ? 0 : lines.size() - 1;
 }
 
 class SweepInterrupt : public ::testing::TestWithParam<int> {

@@ -1,8 +1,10 @@
 // Runs the dualcap executable as a user would, with its own TMPDIR, and captures its output.
 #pragma once
 
+#include <chrono>
 #include <filesystem>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace dualcap::master::testing {
@@ -22,5 +24,17 @@ ProcessResult run_dualcap(const std::vector<std::string>& arguments, const std::
 int start_dualcap(const std::vector<std::string>& arguments, const std::filesystem::path& tmpdir,
                   const std::filesystem::path& capture_dir);
 ProcessResult finish_dualcap(int pid, const std::filesystem::path& capture_dir);
+
+// Polls `condition` every 10 ms until it holds (true) or `limit` has passed (false): for what a
+// started child is expected to do by itself.
+template <class Condition>
+bool wait_for(Condition condition, std::chrono::seconds limit = std::chrono::seconds(60)) {
+  const auto end = std::chrono::steady_clock::now() + limit;
+  while (!condition()) {
+    if (std::chrono::steady_clock::now() > end) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return true;
+}
 
 }  // namespace dualcap::master::testing

@@ -41,6 +41,13 @@ std::string read_text(const std::filesystem::path& file) {
   return content.str();
 }
 
+std::size_t data_rows(const std::filesystem::path& csv) {
+  if (!std::filesystem::exists(csv)) return 0;
+  std::size_t lines = 0;
+  for (const char c : read_text(csv)) lines += c == '\n';
+  return lines == 0 ? 0 : lines - 1;
+}
+
 void write_text(const std::filesystem::path& file, const std::string& text) {
   std::ofstream out(file, std::ios::binary);
   out << text;

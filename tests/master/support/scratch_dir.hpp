@@ -2,6 +2,7 @@
 // TMPDIR or LoadOptions::temp_parent at one and check that it is empty after the FMU is gone.
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <string>
 
@@ -26,5 +27,8 @@ class ScratchDir {
 
 std::string read_text(const std::filesystem::path& file);
 void write_text(const std::filesystem::path& file, const std::string& text);
+// Whole lines after the header line of a CSV file (a row still being written is not counted);
+// 0 if the file does not exist.
+std::size_t data_rows(const std::filesystem::path& csv);
 
 }  // namespace dualcap::master::testing

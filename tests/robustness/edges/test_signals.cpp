@@ -7,32 +7,22 @@
 #include <signal.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <filesystem>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "edge_support.hpp"
+#include "support/run_process.hpp"  // wait_for
 #include "support/scratch_dir.hpp"
 
 namespace dualcap::edges {
 namespace {
 
-using namespace std::chrono_literals;
+using master::testing::data_rows;
 using master::testing::read_text;
 using master::testing::ScratchDir;
+using master::testing::wait_for;
 using master::testing::write_text;
-
-template <class Condition>
-bool wait_for(Condition condition, std::chrono::seconds limit = 60s) {
-  const auto end = std::chrono::steady_clock::now() + limit;
-  while (!condition()) {
-    if (std::chrono::steady_clock::now() > end) return false;
-    std::this_thread::sleep_for(10ms);
-  }
-  return true;
-}
 
 // Reads from `fd` until `lines` line breaks came (or the writer ended).
 void read_lines(int fd, int lines) {
@@ -43,14 +33,6 @@ void read_lines(int fd, int lines) {
     if (n <= 0) return;
     for (ssize_t i = 0; i < n; ++i) seen += buffer[i] == '\n';
   }
-}
-
-std::size_t data_rows(const std::filesystem::path& csv) {
-  if (!std::filesystem::exists(csv)) return 0;
-  const std::string text = read_text(csv);
-  std::size_t lines = 0;
-  for (char c : text) lines += c == '\n';
-  return lines == 0 ? 0 : lines - 1;
 }
 
 class Signals : public ::testing::Test {

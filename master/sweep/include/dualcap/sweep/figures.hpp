@@ -32,7 +32,6 @@ struct FigureRun {
 class FigureProcess {
  public:
   explicit FigureProcess(FigureRun not_started) : result_(std::move(not_started)) {}
-  FigureProcess(pid_t pid, std::string script) : pid_(pid), script_(std::move(script)) {}
   FigureProcess(FigureProcess&& other) noexcept;
   FigureProcess& operator=(FigureProcess&& other) noexcept;
   FigureProcess(const FigureProcess&) = delete;
@@ -43,6 +42,9 @@ class FigureProcess {
   [[nodiscard]] FigureRun wait();
 
  private:
+  // Only start_figure_script starts a child, and so owns a pid to hand over.
+  friend FigureProcess start_figure_script(const std::string& script, std::span<const std::string> arguments);
+  FigureProcess(pid_t pid, std::string script) : pid_(pid), script_(std::move(script)) {}
   void reap() noexcept;
   pid_t pid_ = -1;  // -1: not running (never started, or waited for)
   std::string script_;
