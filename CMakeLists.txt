@@ -19,6 +19,7 @@ set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
 
 option(DUALCAP_WERROR "Treat compiler warnings as errors" OFF)
 option(DUALCAP_BUILD_TESTS "Build the test suites" ON)
+option(DUALCAP_BENCHMARKS "Build the Google Benchmark micro-benchmarks beside the tests (bench_*)" ON)
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(DUALCAP_WERROR)
   add_compile_options(-Werror)

@@ -58,9 +58,9 @@ add_executable(dualcap
 target_include_directories(dualcap PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(dualcap PRIVATE dualcap::master dualcap::scenario)
 target_compile_definitions(dualcap PRIVATE DUALCAP_VERSION="${PROJECT_VERSION}")
-# Each subcommand's file names its flag table kFlags and its syntax kSyntax: never compiled as
-# one unit (CMAKE_UNITY_BUILD, the default).
-set_target_properties(dualcap PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR} UNITY_BUILD OFF)
+# Each subcommand's file names its tables after itself (k<Command>Flags, k<Command>Syntax), so that
+# the files compile in batches (CMAKE_UNITY_BUILD, the default) like every other target.
+set_target_properties(dualcap PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 add_subdirectory(system/capture)  # build/capture.ssp: the capture system with its three FMUs
 

@@ -31,6 +31,12 @@ function(dualcap_add_schema_test name)
   set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77 LABELS "${ARG_LABELS}")
 endfunction()
 
+# The micro-benchmarks (bench_*, not CTest tests) of every suite: built where Google Benchmark is
+# found, unless DUALCAP_BENCHMARKS is off (the sanitizer trees, which never run them).
+if(DUALCAP_BENCHMARKS)
+  find_package(benchmark QUIET CONFIG)
+endif()
+
 foreach(suite plant contact controller scenario fmus master system fuzz robustness sweep reproduction bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
     add_subdirectory(${suite})

@@ -10,19 +10,19 @@
 namespace dualcap::cli {
 namespace {
 
-constexpr std::array kFlags{
+constexpr std::array kAccuracyFlags{
     Flag{"--case", "N", Arity::One, "paper case 1, 2 or 3 (default 3)"},
     Flag{"--end", "T", Arity::One, "simulated time per run in s (default 1)"},
     Flag{"--reference-step", "H", Arity::One, "controller period of the reference in s (default 2.5e-5)"},
 };
 
-constexpr CommandSyntax kSyntax{
+constexpr CommandSyntax kAccuracySyntax{
     "accuracy", "", 0, 0,
     "Measures the coupling error of the sample-and-hold co-simulation against a monolithic\n"
     "reference (contact inside the ODE at tight tolerance) for communication steps of 2, 1, 0.5\n"
     "and 0.25 ms and for 1 ms refined to 0.1 ms in contact: the target's velocity and spin after\n"
     "the first impact, and the capture time.",
-    kFlags};
+    kAccuracyFlags};
 
 void print_error(double e) { std::printf(" %10.3e", e); }
 void print_optional(const std::optional<double>& e) {
@@ -36,9 +36,9 @@ void print_order(bool show, double coarse, double fine, double ratio) {
 }  // namespace
 
 int accuracy_main(std::span<const std::string_view> words) {
-  const Arguments args = parse_arguments(kSyntax, words);
+  const Arguments args = parse_arguments(kAccuracySyntax, words);
   if (args.help()) {
-    std::fputs(help_text(kSyntax).c_str(), stdout);
+    std::fputs(help_text(kAccuracySyntax).c_str(), stdout);
     return 0;
   }
   int number = 3;

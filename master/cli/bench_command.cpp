@@ -28,7 +28,7 @@
 namespace dualcap::cli {
 namespace {
 
-constexpr std::array kFlags{
+constexpr std::array kBenchFlags{
     Flag{"--repeat", "N", Arity::One, "runs per path; the median is reported (default 7)"},
     Flag{"--sim-time", "T", Arity::One, "simulated time per run in s (default 20)"},
     Flag{"--step", "H", Arity::One, "communication step of (a) and (b) in s (default 0.001)"},
@@ -38,7 +38,7 @@ constexpr std::array kFlags{
     Flag{"--skip-fmu", "", Arity::Switch, "leave out path (a)"},
 };
 
-constexpr CommandSyntax kSyntax{
+constexpr CommandSyntax kBenchSyntax{
     "bench", "", 0, 0,
     "Times Case 3 (theta_h 65 deg, K_h 7, V_h 0.25 m/s) on each path: (a) the three FMUs through\n"
     "the master (SystemSimulation, Gauss-Seidel), (b) the physics libraries coupled in-process at\n"
@@ -48,7 +48,7 @@ constexpr CommandSyntax kSyntax{
     "side stalls the explicit solver at that tolerance). Reports the median wall time, the time per\n"
     "communication step, the real-time factor, the per-step ratios to (b) and (c), and the peak\n"
     "resident set size.",
-    kFlags};
+    kBenchFlags};
 
 // Case 3's hands close on the target from about 3.35 s (the grasp); with the contact inside the
 // right-hand side the reference's ERK at 1e-11 then stalls (ARK_TOO_MUCH_WORK near 3.75 s).
@@ -115,9 +115,9 @@ class FmuPath {
 }  // namespace
 
 int bench_main(std::span<const std::string_view> words) {
-  const Arguments args = parse_arguments(kSyntax, words);
+  const Arguments args = parse_arguments(kBenchSyntax, words);
   if (args.help()) {
-    std::fputs(help_text(kSyntax).c_str(), stdout);
+    std::fputs(help_text(kBenchSyntax).c_str(), stdout);
     return 0;
   }
   const int repeat = static_cast<int>(args.number("--repeat").value_or(7));

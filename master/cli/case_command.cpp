@@ -19,7 +19,7 @@
 namespace dualcap::cli {
 namespace {
 
-constexpr std::array kFlags{
+constexpr std::array kCaseFlags{
     Flag{"--out", "DIR", Arity::One, "output directory (default: caseN)"},
     Flag{"--set", "NAME=VALUE", Arity::Repeated, "change a parameter (names: --list-parameters)"},
     Flag{"--run-on", "", Arity::Switch, "keep simulating to end_time once the outcome is decided (for the figures)"},
@@ -31,20 +31,20 @@ constexpr std::array kFlags{
     kListParametersFlag,
 };
 
-constexpr CommandSyntax kSyntax{
+constexpr CommandSyntax kCaseSyntax{
     "case", "1|2|3", 0, 1,
     "Runs one of the paper's representative cases (Sec. 6.1) and writes into DIR: trajectory.csv\n"
     "(robot and target per output point), summary.json (outcome, reason, capture time, impacts,\n"
     "final angular velocities, max normal force), case.json (every parameter's value) and the\n"
     "figures snapshots.png, angular_velocity.png and animation.gif.",
-    kFlags};
+    kCaseFlags};
 
 }  // namespace
 
 int case_main(std::span<const std::string_view> words) {
-  const Arguments args = parse_arguments(kSyntax, words);
+  const Arguments args = parse_arguments(kCaseSyntax, words);
   if (args.help()) {
-    std::fputs(help_text(kSyntax).c_str(), stdout);
+    std::fputs(help_text(kCaseSyntax).c_str(), stdout);
     return 0;
   }
   if (list_parameters_if_asked(args)) return 0;

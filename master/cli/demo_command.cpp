@@ -13,7 +13,7 @@
 namespace dualcap::cli {
 namespace {
 
-constexpr std::array kFlags{
+constexpr std::array kDemoFlags{
     Flag{"--case", "N", Arity::One, "run only case N (1, 2 or 3); default: all three"},
     Flag{"--end", "T", Arity::One, "end time in s (default 30)"},
     Flag{"--step", "H", Arity::One, "communication step in s (default 0.001)"},
@@ -21,18 +21,18 @@ constexpr std::array kFlags{
     kForceFlag,
 };
 
-constexpr CommandSyntax kSyntax{
+constexpr CommandSyntax kDemoSyntax{
     "demo", "", 0, 0,
     "Runs the paper's Cases 1-3 (Sec. 6.1) with the plant, contact and controller libraries\n"
     "coupled in-process, and prints each outcome beside the paper's.",
-    kFlags};
+    kDemoFlags};
 
 }  // namespace
 
 int demo_main(std::span<const std::string_view> words) {
-  const Arguments args = parse_arguments(kSyntax, words);
+  const Arguments args = parse_arguments(kDemoSyntax, words);
   if (args.help()) {
-    std::fputs(help_text(kSyntax).c_str(), stdout);
+    std::fputs(help_text(kDemoSyntax).c_str(), stdout);
     return 0;
   }
   scenario::RunOptions options;

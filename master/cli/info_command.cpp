@@ -17,17 +17,17 @@ namespace {
 
 using namespace dualcap::master;
 
-constexpr std::array kFlags{
+constexpr std::array kInfoFlags{
     Flag{"--log-level", "LEVEL", Arity::One, "error, warning (default), info or debug"},
 };
 
-constexpr CommandSyntax kSyntax{
+constexpr CommandSyntax kInfoSyntax{
     "info", "FILE.fmu|FILE.ssd|FILE.ssp", 1, 1,
     "Loads an FMI 2.0 co-simulation FMU (unpacking it, checking modelDescription.xml and the\n"
     "linux64 binary) and lists its variables, capabilities, default experiment and model structure.\n"
     "For a system (SSP): its components, connections, stepping order and the inputs no connection\n"
     "drives.",
-    kFlags};
+    kInfoFlags};
 
 std::string yes_no(bool value) { return value ? "true" : "false"; }
 
@@ -106,9 +106,9 @@ int system_info(const std::string& file, LoadOptions options) {
 }  // namespace
 
 int info_main(std::span<const std::string_view> words) {
-  const Arguments args = parse_arguments(kSyntax, words);
+  const Arguments args = parse_arguments(kInfoSyntax, words);
   if (args.help()) {
-    std::fputs(help_text(kSyntax).c_str(), stdout);
+    std::fputs(help_text(kInfoSyntax).c_str(), stdout);
     return 0;
   }
   LoadOptions options;

@@ -13,24 +13,24 @@
 namespace dualcap::cli {
 namespace {
 
-constexpr std::array kFlags{
+constexpr std::array kMergeFlags{
     Flag{"--expect", "N", Arity::One, "the sweep's number of runs (default: total_runs of the shards' sweep.json)"},
     Flag{"--no-figures", "", Arity::Switch, "do not draw the outcome maps"},
 };
 
-constexpr CommandSyntax kSyntax{
+constexpr CommandSyntax kMergeSyntax{
     "merge", "OUT.csv SHARD.csv...", 2, 100000,
     "Combines the sweep.csv of each shard into OUT.csv sorted by run id, refusing duplicate or\n"
     "missing run ids and shards of different sweeps; writes sweep.json beside OUT.csv and the\n"
     "outcome maps for a sweep over theta_h x K_h x V_h.",
-    kFlags};
+    kMergeFlags};
 
 }  // namespace
 
 int merge_main(std::span<const std::string_view> words) {
-  const Arguments args = parse_arguments(kSyntax, words);
+  const Arguments args = parse_arguments(kMergeSyntax, words);
   if (args.help()) {
-    std::fputs(help_text(kSyntax).c_str(), stdout);
+    std::fputs(help_text(kMergeSyntax).c_str(), stdout);
     return 0;
   }
   std::optional<std::size_t> expected;

@@ -28,7 +28,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr std::array kFlags{
+constexpr std::array kReproduceFlags{
     Flag{"--out", "DIR", Arity::One, "output directory (default: reproduction)"},
     Flag{"--variants", "LIST", Arity::One, "comma-separated variants, 'all' (default) or 'baseline' (Table 2 only); see --list-variants"},
     Flag{"--jobs", "N", Arity::One, "worker threads per sweep (default: all cores)"},
@@ -45,7 +45,7 @@ constexpr std::array kFlags{
     Flag{"--list-variants", "", Arity::Switch, "list the variants with what each tests, and exit"},
 };
 
-constexpr CommandSyntax kSyntax{
+constexpr CommandSyntax kReproduceSyntax{
     "reproduce", "", 0, 0,
     "Reproduces the paper's parametric analysis (Sec. 6): sweeps its grid (theta_h x K_h x V_h, 660\n"
     "runs) with Table 2 as printed and with each variant that tests a plausible cause of a\n"
@@ -54,7 +54,7 @@ constexpr CommandSyntax kSyntax{
     "DIR/REPRODUCTION.md: each statement of the paper beside what our sweeps give, marked\n"
     "reproduced or not, with the outcome counts per V_h and per theta_h. DIR/<variant>/ holds each\n"
     "sweep (sweep.csv, outcome maps) and its cases.",
-    kFlags};
+    kReproduceFlags};
 
 std::string utc_now() {
   const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
@@ -213,9 +213,9 @@ void check_variant_steps(const std::vector<reproduction::Variant>& variants, con
 }  // namespace
 
 int reproduce_main(std::span<const std::string_view> words) {
-  const Arguments args = parse_arguments(kSyntax, words);
+  const Arguments args = parse_arguments(kReproduceSyntax, words);
   if (args.help()) {
-    std::fputs(help_text(kSyntax).c_str(), stdout);
+    std::fputs(help_text(kReproduceSyntax).c_str(), stdout);
     return 0;
   }
   if (args.has("--list-variants")) {

@@ -22,7 +22,7 @@ namespace {
 
 using namespace dualcap::master;
 
-constexpr std::array kFlags{
+constexpr std::array kSimulateFlags{
     Flag{"--start", "T", Arity::One, "start time (default: DefaultExperiment startTime, else 0)"},
     Flag{"--stop", "T", Arity::One, "stop time (default: DefaultExperiment stopTime, else start + 1)"},
     Flag{"--step", "H", Arity::One, "communication step (default: DefaultExperiment stepSize, else (stop - start) / 500)"},
@@ -42,13 +42,13 @@ constexpr std::array kFlags{
     Flag{"--strict", "", Arity::Switch, "system: refuse a component input that no connection drives (default: a warning)"},
 };
 
-constexpr CommandSyntax kSyntax{
+constexpr CommandSyntax kSimulateSyntax{
     "simulate", "FILE.fmu|FILE.ssd|FILE.ssp", 1, 1,
     "Runs an FMI 2.0 co-simulation FMU, or a system of FMUs described in SSP 1.0 (a SystemStructure.ssd\n"
     "or an .ssp archive), from start to stop with communication points start + n * step (the last\n"
     "step lands on the stop time) and writes \"time\" and the recorded variables as CSV. In a system,\n"
     "--set and --variables take component.variable names.",
-    kFlags};
+    kSimulateFlags};
 
 bool has_extension(const std::string& file, std::string_view extension) {
   return file.size() > extension.size() && std::string_view(file).substr(file.size() - extension.size()) == extension;
@@ -57,9 +57,9 @@ bool has_extension(const std::string& file, std::string_view extension) {
 }  // namespace
 
 int simulate_main(std::span<const std::string_view> words) {
-  const Arguments args = parse_arguments(kSyntax, words);
+  const Arguments args = parse_arguments(kSimulateSyntax, words);
   if (args.help()) {
-    std::fputs(help_text(kSyntax).c_str(), stdout);
+    std::fputs(help_text(kSimulateSyntax).c_str(), stdout);
     return 0;
   }
   const std::string file = args.operands().front();

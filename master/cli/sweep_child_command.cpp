@@ -19,16 +19,16 @@
 namespace dualcap::cli {
 namespace {
 
-constexpr std::array kFlags{
+constexpr std::array kSweepChildFlags{
     kGridFlag, kSweepSetFlag, kMonteCarloFlag, kPerCellFlag, kSeedFlag, kDistFlag, kEngineFlag, kSystemFlag,
     Flag{"--parent-pid", "PID", Arity::One, "the sweep that started this child (it dies with it)"},
 };
 
-constexpr CommandSyntax kSyntax{
+constexpr CommandSyntax kSweepChildSyntax{
     "sweep-child", "ID", 1, 1,
     "Internal: runs run ID of a sweep for `dualcap sweep --isolate` and writes its sweep.csv row\n"
     "on file descriptor 3.",
-    kFlags};
+    kSweepChildFlags};
 
 bool write_all(int fd, const std::string& bytes) {
   std::size_t done = 0;
@@ -44,9 +44,9 @@ bool write_all(int fd, const std::string& bytes) {
 }  // namespace
 
 int sweep_child_main(std::span<const std::string_view> words) {
-  const Arguments args = parse_arguments(kSyntax, words);
+  const Arguments args = parse_arguments(kSweepChildSyntax, words);
   if (args.help()) {
-    std::fputs(help_text(kSyntax).c_str(), stdout);
+    std::fputs(help_text(kSweepChildSyntax).c_str(), stdout);
     return 0;
   }
   if (const auto parent = whole_number(args, "--parent-pid")) {

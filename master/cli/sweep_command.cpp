@@ -20,7 +20,7 @@
 namespace dualcap::cli {
 namespace {
 
-constexpr std::array kFlags{
+constexpr std::array kSweepFlags{
     Flag{"--out", "DIR", Arity::One, "output directory (default: sweep)"},
     Flag{"--jobs", "N", Arity::One, "worker threads (default: all cores)"},
     kGridFlag,
@@ -42,7 +42,7 @@ constexpr std::array kFlags{
     kListParametersFlag,
 };
 
-constexpr CommandSyntax kSyntax{
+constexpr CommandSyntax kSweepSyntax{
     "sweep", "", 0, 0,
     "Runs a parametric sweep and writes DIR/sweep.csv (one row per run, written as each run\n"
     "finishes, sorted by run id at the end), DIR/sweep.json (what was swept) and, for a sweep\n"
@@ -51,7 +51,7 @@ constexpr CommandSyntax kSyntax{
     "Grid and distribution files: master/sweep/README.md. SIGINT/SIGTERM/SIGHUP/SIGPIPE: no new\n"
     "run starts, the finished runs stay in sweep.csv (--resume continues), exit status 128 + the\n"
     "signal (130/143/129/141).",
-    kFlags};
+    kSweepFlags};
 
 // --isolate: the child runs this executable's `sweep-child` with the design's flags.
 sweep::IsolationSettings isolation_settings(const Arguments& args) {
@@ -71,9 +71,9 @@ sweep::IsolationSettings isolation_settings(const Arguments& args) {
 }  // namespace
 
 int sweep_main(std::span<const std::string_view> words) {
-  const Arguments args = parse_arguments(kSyntax, words);
+  const Arguments args = parse_arguments(kSweepSyntax, words);
   if (args.help()) {
-    std::fputs(help_text(kSyntax).c_str(), stdout);
+    std::fputs(help_text(kSweepSyntax).c_str(), stdout);
     return 0;
   }
   if (list_parameters_if_asked(args)) return 0;

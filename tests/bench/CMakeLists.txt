@@ -1,6 +1,5 @@
 # Micro-benchmarks of the master (Google Benchmark; not CTest tests): docs/PERFORMANCE.md.
 # The per-library ones live beside their tests (tests/plant, tests/contact, tests/controller).
-find_package(benchmark QUIET CONFIG)
 if(benchmark_FOUND)
   add_executable(bench_master bench_master.cpp)
   target_link_libraries(bench_master PRIVATE dualcap::master benchmark::benchmark)

@@ -11,7 +11,6 @@ dualcap_add_test(contact_tests
 set_source_files_properties(test_no_allocation.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 # Timing of the per-step contact evaluation; run by hand, not a CTest test.
-find_package(benchmark QUIET CONFIG)
 if(benchmark_FOUND)
   add_executable(bench_contact bench_contact.cpp)
   target_link_libraries(bench_contact PRIVATE dualcap::contact benchmark::benchmark benchmark::benchmark_main)

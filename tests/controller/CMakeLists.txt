@@ -15,7 +15,6 @@ dualcap_add_test(controller_robot_tests
 set_source_files_properties(test_no_allocation.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 # Timing of CaptureController::step (not a CTest test).
-find_package(benchmark QUIET CONFIG)
 if(benchmark_FOUND)
   add_executable(bench_controller bench_controller.cpp)
   target_link_libraries(bench_controller PRIVATE dualcap::controller benchmark::benchmark)

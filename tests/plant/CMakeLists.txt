@@ -18,7 +18,6 @@ dualcap_add_test(plant_allocation_tests
   LIBS dualcap::plant)
 
 # Timing and accuracy of the integrator backends (not a CTest test): docs/INTEGRATOR.md.
-find_package(benchmark QUIET CONFIG)
 if(benchmark_FOUND)
   add_executable(bench_plant bench_plant.cpp)
   target_link_libraries(bench_plant PRIVATE dualcap::plant benchmark::benchmark)
