@@ -138,7 +138,7 @@ void RobotModel::evaluate_control(const RobotVector& q, const RobotVector& qdot,
 }
 
 MassMatrixFactor RobotModel::factor_mass_matrix(const RobotKinematics& kin) const {
-  // H is an arrow (evaluate(): a link moves with the base and its own arm only),
+  // H of Eq. (1) is an arrow (evaluate(): a link moves with the base and its own arm only),
   //   H = [H_b H_b1 H_b2; H_b1^T H_1 0; H_b2^T 0 H_2],
   // so each arm's 3x3 block is eliminated onto the base (Schur complement): three closed-form
   // 3x3 inverses (the blocks are symmetric positive definite and well scaled: kg m^2) instead
