@@ -48,7 +48,9 @@ class FixedLu {
   double determinant() const {
     const double diagonal_product = halving_reduce<0, n>(
         [this](int i) { return lu_(i, i); }, [](double x, double y) { return x * y; });
-    return (odd_ ? -1.0 : 1.0) * diagonal_product;
+    bool odd = false;  // an odd number of row exchanges changes the determinant's sign
+    for (int k = 0; k < n; ++k) odd = odd != (swap_[k] != k);
+    return (odd ? -1.0 : 1.0) * diagonal_product;
   }
 
   // x with A x = b: b permuted, then L (unit diagonal) forwards, U backwards.
@@ -80,10 +82,7 @@ class FixedLu {
       }
       swap_[k] = pivot;
       if (biggest != 0.0) {
-        if (pivot != k) {
-          lu_.row(k).swap(lu_.row(pivot));
-          odd_ = !odd_;
-        }
+        if (pivot != k) lu_.row(k).swap(lu_.row(pivot));
         for (int i = k + 1; i < n; ++i) lu_(i, k) /= lu_(k, k);
       }
       for (int j = k + 1; j < n; ++j) {
@@ -114,8 +113,7 @@ class FixedLu {
   }
 
   Matrix lu_;
-  std::array<int, n> swap_{};  // row k was exchanged with row swap_[k] at step k
-  bool odd_ = false;           // an odd number of exchanges: the determinant changes sign
+  std::array<int, n> swap_{};  // row k was exchanged with row swap_[k] at step k (k: none)
 };
 
 }  // namespace dualcap::controller::detail

@@ -1,16 +1,16 @@
 #include <gtest/gtest.h>
 
-#include <cstring>
-
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
 #include "dualcap/plant/robot_model.hpp"
 #include "reference_kinematics.hpp"
+#include "same_bits.hpp"
 
 namespace dualcap::plant {
 namespace {
 
+using dualcap::testing::same_bits;
 using testing::random_configuration;
 using testing::random_rates;
 using testing::reference_bodies;
@@ -83,6 +83,18 @@ TEST(Dynamics, KineticEnergyEqualsSumOfBodyEnergies) {
   }
 }
 
+// The right-hand side of Eq. (1) without c: [0; tau] + sum_k J_tip^kT [f_k; n_k].
+RobotVector applied_force(const RobotKinematics& kin, const JointVector& tau,
+                          const std::array<Wrench2, kArms>& wrench) {
+  RobotVector force = RobotVector::Zero();
+  force.tail<kArmDof>() = tau;
+  for (int k = 0; k < kArms; ++k) {
+    force += kin.tips[k].jacobian.transpose() *
+             Eigen::Vector3d(wrench[k].force.x(), wrench[k].force.y(), wrench[k].moment);
+  }
+  return force;
+}
+
 // Lagrange's equations with dH/dq from a fourth-order central difference:
 //   H qddot + Hdot qdot - 1/2 d(qdot^T H qdot)/dq = Q.
 TEST(Dynamics, ForwardDynamicsSatisfiesLagrangesEquations) {
@@ -109,12 +121,7 @@ TEST(Dynamics, ForwardDynamicsSatisfiesLagrangesEquations) {
       hdot += dh * qdot[i];
       dtdq[i] = 0.5 * qdot.dot(dh * qdot);
     }
-    RobotVector force = RobotVector::Zero();
-    force.tail<kArmDof>() = tau;
-    for (int k = 0; k < kArms; ++k) {
-      force += kin.tips[k].jacobian.transpose() *
-               Eigen::Vector3d(wrench[k].force.x(), wrench[k].force.y(), wrench[k].moment);
-    }
+    const RobotVector force = applied_force(kin, tau, wrench);
     const RobotVector residual = kin.mass_matrix * qddot + hdot * qdot - dtdq - force;
     const double scale = force.norm() + (kin.mass_matrix * qddot).norm();
     EXPECT_LT(residual.norm(), 1e-9 * scale)
@@ -138,14 +145,8 @@ TEST(Dynamics, OneFactorOfHServesEverySolveAtItsStateBitForBit) {
       const auto wrench = random_wrenches(rng);
       const RobotVector shared = model.forward_dynamics(kin, factor, tau, wrench);
       const RobotVector one_shot = model.forward_dynamics(kin, tau, wrench);
-      ASSERT_EQ(std::memcmp(shared.data(), one_shot.data(), sizeof(double) * kRobotDof), 0)
-          << "trial " << trial << " inputs " << inputs;
-      RobotVector force = -kin.velocity_terms;
-      force.tail<kArmDof>() += tau;
-      for (int k = 0; k < kArms; ++k) {
-        force += kin.tips[k].jacobian.transpose() *
-                 Eigen::Vector3d(wrench[k].force.x(), wrench[k].force.y(), wrench[k].moment);
-      }
+      ASSERT_TRUE(same_bits(shared, one_shot)) << "trial " << trial << " inputs " << inputs;
+      const RobotVector force = applied_force(kin, tau, wrench) - kin.velocity_terms;
       EXPECT_LT((kin.mass_matrix * shared - force).norm(), 1e-11 * (1.0 + force.norm()));
     }
   }

@@ -1,7 +1,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -9,10 +8,12 @@
 #include <utility>
 
 #include "integrator_fixtures.hpp"
+#include "same_bits.hpp"
 
 namespace dualcap::plant {
 namespace {
 
+using dualcap::testing::same_bits;
 using testing::kStep;
 using testing::run_steps;
 
@@ -36,8 +37,7 @@ IntegratorSettings settings_for(IntegratorMethod m) {
 
 // Bitwise equality, so that -0.0 vs 0.0 or NaN payloads cannot hide behind operator==.
 bool bit_identical(const PlantState& a, const PlantState& b) {
-  return std::memcmp(a.q.data(), b.q.data(), sizeof(double) * kPlantDof) == 0 &&
-         std::memcmp(a.qdot.data(), b.qdot.data(), sizeof(double) * kPlantDof) == 0;
+  return same_bits(a.q, b.q) && same_bits(a.qdot, b.qdot);
 }
 
 class EachMethod : public ::testing::TestWithParam<IntegratorMethod> {};
@@ -150,11 +150,6 @@ TEST_P(EachMethod, AdvanceRejectsAnEndTimeNotAfterTheCurrentTime) {
   EXPECT_FALSE(r.ok);
   EXPECT_NE(r.message.find("end_time"), std::string::npos);
   EXPECT_EQ(it.time(), 1.0);
-}
-
-template <class Matrix>
-bool same_bits(const Matrix& a, const Matrix& b) {
-  return std::memcmp(a.data(), b.data(), sizeof(double) * a.size()) == 0;
 }
 
 bool same_kinematics(const RobotKinematics& a, const RobotKinematics& b) {

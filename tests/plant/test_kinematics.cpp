@@ -1,13 +1,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstring>
 #include <random>
 #include <numbers>
 
 #include "angles.hpp"
 #include "dualcap/plant/robot_model.hpp"
 #include "reference_kinematics.hpp"
+#include "same_bits.hpp"
 
 namespace dualcap::plant {
 namespace {
@@ -15,6 +15,7 @@ namespace {
 using testing::reference_bodies;
 
 using dualcap::testing::kDeg;
+using dualcap::testing::same_bits;
 
 TEST(Kinematics, Table2TipCentresFaceEachOtherAcrossTheTarget) {
   const PlantParameters p = PlantParameters::paper();
@@ -144,26 +145,23 @@ TEST(Kinematics, ControlEvaluationMatchesTheFullOneBitForBit) {
     control.mass_matrix.setConstant(7.0);  // whatever was there before
     model.evaluate(q, qdot, full);
     model.evaluate_control(q, qdot, control);
-    auto same = [](const auto& a, const auto& b) {
-      return std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
-    };
     const Eigen::Matrix<double, 3, kRobotDof> full_rows = full.mass_matrix.topRows<3>();
     const Eigen::Matrix<double, 3, kRobotDof> control_rows = control.mass_matrix.topRows<3>();
-    EXPECT_TRUE(same(full_rows, control_rows)) << "trial " << trial;
+    EXPECT_TRUE(same_bits(full_rows, control_rows)) << "trial " << trial;
     for (int k = 0; k < kArms; ++k) {
       const TipKinematics& a = full.tips[k];
       const TipKinematics& b = control.tips[k];
-      EXPECT_TRUE(same(a.jacobian, b.jacobian)) << "trial " << trial;
-      EXPECT_TRUE(same(a.bias_acceleration, b.bias_acceleration)) << "trial " << trial;
-      EXPECT_TRUE(same(a.pose_twist.position, b.pose_twist.position)) << "trial " << trial;
-      EXPECT_TRUE(same(a.pose_twist.velocity, b.pose_twist.velocity)) << "trial " << trial;
+      EXPECT_TRUE(same_bits(a.jacobian, b.jacobian)) << "trial " << trial;
+      EXPECT_TRUE(same_bits(a.bias_acceleration, b.bias_acceleration)) << "trial " << trial;
+      EXPECT_TRUE(same_bits(a.pose_twist.position, b.pose_twist.position)) << "trial " << trial;
+      EXPECT_TRUE(same_bits(a.pose_twist.velocity, b.pose_twist.velocity)) << "trial " << trial;
       EXPECT_EQ(a.pose_twist.angle, b.pose_twist.angle);
       EXPECT_EQ(a.pose_twist.angular_velocity, b.pose_twist.angular_velocity);
     }
     const GeneralizedJacobian gf = model.generalized_jacobian(full, qdot);
     const GeneralizedJacobian gc = model.generalized_jacobian(control, qdot);
-    EXPECT_TRUE(same(gf.jstar, gc.jstar)) << "trial " << trial;
-    EXPECT_TRUE(same(gf.drift, gc.drift)) << "trial " << trial;
+    EXPECT_TRUE(same_bits(gf.jstar, gc.jstar)) << "trial " << trial;
+    EXPECT_TRUE(same_bits(gf.drift, gc.drift)) << "trial " << trial;
   }
 }
 
