@@ -1,3 +1,4 @@
+#include <array>
 #include <cmath>
 #include <span>
 #include <stdexcept>
@@ -19,11 +20,17 @@ std::int64_t steps_per_output(const RunSettings& settings) {
 
 // Every number of the sample finite? One pass over the contiguous values, branch-free (x - x
 // is 0 for a finite x, NaN for inf and NaN), instead of a walk over the channels' records: the
-// check runs at every output point of every run.
+// check runs at every output point of every run. Zeros sum to zero in any order, so four
+// independent sums (vector lanes) answer as one would.
 bool all_finite(std::span<const double> numbers) noexcept {
-  double zero = 0.0;
-  for (const double x : numbers) zero += x - x;
-  return zero == 0.0;
+  constexpr std::size_t kLanes = 4;
+  std::array<double, kLanes> zero{};
+  std::size_t i = 0;
+  for (; i + kLanes <= numbers.size(); i += kLanes) {
+    for (std::size_t j = 0; j < kLanes; ++j) zero[j] += numbers[i + j] - numbers[i + j];
+  }
+  for (; i < numbers.size(); ++i) zero[0] += numbers[i] - numbers[i];
+  return (zero[0] + zero[1]) + (zero[2] + zero[3]) == 0.0;
 }
 
 // A row with inf or NaN is garbage, and so is every row after it: the run ends at the first

@@ -151,13 +151,18 @@ std::vector<std::vector<std::size_t>> SystemSimulation::reads_per_unit(std::span
   return reads;
 }
 
-// Unit `c`'s reads in consecutive slots per type, so that one fmi2Get call per type fills them.
+// Unit `c`'s reads in consecutive slots per type, so that one fmi2Get call per type fills them;
+// in ascending value references, the order in which an FMU can serve a block fastest.
 void SystemSimulation::allocate_unit_reads(std::size_t c, std::span<const std::size_t> reads) {
   const auto& model = system_->components()[c].model();
   auto& unit = units_[c];
+  std::vector<std::size_t> ascending(reads.begin(), reads.end());
+  std::sort(ascending.begin(), ascending.end(), [&](std::size_t a, std::size_t b) {
+    return model.variables[a].value_reference < model.variables[b].value_reference;
+  });
   auto allocate = [&](Read& read, Table table, auto accepts, auto& storage) {
     read.first = storage.size();
-    for (const std::size_t v : reads) {
+    for (const std::size_t v : ascending) {
       if (!accepts(model.variables[v].type)) continue;
       read.vr.push_back(model.variables[v].value_reference);
       slots_.push_back({Port{c, v}, Slot{table, storage.size()}});
@@ -202,6 +207,26 @@ void SystemSimulation::resolve_coupled_inputs() {
       case Table::String: add(unit.string_inputs); break;
     }
   }
+  // Each block in ascending value references, as the reads.
+  auto ascending = [](auto& write) {
+    std::vector<std::size_t> order(write.vr.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return write.vr[a] < write.vr[b]; });
+    auto permuted = [&](const auto& v) {
+      std::remove_cvref_t<decltype(v)> out;
+      out.reserve(v.size());
+      for (const std::size_t i : order) out.push_back(v[i]);
+      return out;
+    };
+    write.vr = permuted(write.vr);
+    write.source = permuted(write.source);
+  };
+  for (auto& unit : units_) {
+    ascending(unit.real_inputs);
+    ascending(unit.integer_inputs);
+    ascending(unit.boolean_inputs);
+    ascending(unit.string_inputs);
+  }
 }
 
 // One channel per recorded port, copied from its source's slot by sample().
@@ -212,7 +237,13 @@ void SystemSimulation::resolve_channels(std::span<const Port> recorded) {
     Channel channel{system_->name_of(port), type, system_->unit_of(port), 0};
     channel.slot = type == VariableType::String ? next_string++ : next_number++;
     const Slot from = find_slot(source_of(port));
-    sample_copies_[static_cast<std::size_t>(from.table)].push_back({from.index, channel.slot});
+    auto& copies = sample_copies_[static_cast<std::size_t>(from.table)];
+    if (!copies.empty() && copies.back().from + copies.back().count == from.index &&
+        copies.back().to + copies.back().count == channel.slot) {
+      ++copies.back().count;
+    } else {
+      copies.push_back({from.index, channel.slot});
+    }
     channels_.push_back(std::move(channel));
   }
   numbers_.resize(next_number);
@@ -408,10 +439,18 @@ Sample SystemSimulation::sample() {
   auto copies = [&](Table table) {
     return std::span<const SampleCopy>(sample_copies_[static_cast<std::size_t>(table)]);
   };
-  for (const auto& c : copies(Table::Real)) numbers_[c.to] = reals_[c.from];
-  for (const auto& c : copies(Table::Integer)) numbers_[c.to] = integers_[c.from];
-  for (const auto& c : copies(Table::Boolean)) numbers_[c.to] = booleans_[c.from] != fmi2::fmi2False ? 1.0 : 0.0;
-  for (const auto& c : copies(Table::String)) texts_[c.to] = strings_[c.from];
+  for (const auto& c : copies(Table::Real)) std::copy_n(reals_.begin() + c.from, c.count, numbers_.begin() + c.to);
+  for (const auto& c : copies(Table::Integer)) {
+    std::copy_n(integers_.begin() + c.from, c.count, numbers_.begin() + c.to);
+  }
+  for (const auto& c : copies(Table::Boolean)) {
+    for (std::size_t i = 0; i < c.count; ++i) {
+      numbers_[c.to + i] = booleans_[c.from + i] != fmi2::fmi2False ? 1.0 : 0.0;
+    }
+  }
+  for (const auto& c : copies(Table::String)) {
+    for (std::size_t i = 0; i < c.count; ++i) texts_[c.to + i] = strings_[c.from + i];
+  }
   return Sample{channels_, numbers_, texts_};
 }
 

@@ -36,6 +36,7 @@ dualcap_add_test(fmus_units
   SOURCES test_units_description.cpp test_units_binary.cpp test_units_state.cpp
           test_units_threads.cpp test_units_parameters.cpp test_plant_fmu.cpp
           test_contact_fmu.cpp test_controller_fmu.cpp test_units_coupled.cpp
+          test_units_blocks.cpp
   LIBS dualcap_test_importer dualcap::plant dualcap::contact dualcap::controller)
 target_compile_definitions(fmus_units PRIVATE
   DUALCAP_PLANT_FMU="${_plant_fmu}"

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -27,6 +28,18 @@ const std::string kAllTypesFeedthroughPorts =
                 connector("bool_out", "output", "Boolean"), connector("string_in", "input", "String"),
                 connector("string_out", "output", "String"), connector("enum_in", "input", "Enumeration"),
                 connector("enum_out", "output", "Enumeration")});
+
+// Two feedthroughs, a -> b on every type (real offsets 0.5 and 0.25), declared in the order given.
+std::string all_types_chain(const char* declared_first, const char* declared_second) {
+  std::vector<std::string> chain;
+  for (const char* port : {"real", "int", "bool", "string", "enum"}) {
+    chain.push_back(connection("a", std::string(port) + "_out", "b", std::string(port) + "_in"));
+  }
+  return inline_reals({{"a.real_offset", 0.5}, {"b.real_offset", 0.25}}) + "<ssd:Elements>\n" +
+         component(declared_first, "feedthrough", kAllTypesFeedthroughPorts) +
+         component(declared_second, "feedthrough", kAllTypesFeedthroughPorts) + "</ssd:Elements>\n" +
+         connections(chain);
+}
 
 struct Trajectory {
   std::vector<double> time;
@@ -286,13 +299,7 @@ TEST_F(FeedthroughLoop, RefusesBadRecordingAndRefinementNames) {
 }
 
 TEST_F(SystemRun, EveryTypeTravelsThroughAChainAndTheDefaultRecordsEveryOutput) {
-  std::vector<std::string> chain;
-  for (const char* port : {"real", "int", "bool", "string", "enum"}) {
-    chain.push_back(connection("a", std::string(port) + "_out", "b", std::string(port) + "_in"));
-  }
-  load(inline_reals({{"a.real_offset", 0.5}, {"b.real_offset", 0.25}}) + "<ssd:Elements>\n" +
-       component("b", "feedthrough", kAllTypesFeedthroughPorts) + component("a", "feedthrough", kAllTypesFeedthroughPorts) +
-       "</ssd:Elements>\n" + connections(chain));
+  load(all_types_chain("b", "a"));
   SystemSetup setup;
   setup.start_values = {set("a.real_in=1.5"), set("a.int_in=-7"), set("a.bool_in=true"), set("a.string_in=hello"),
                         set("a.enum_in=green")};
@@ -307,6 +314,27 @@ TEST_F(SystemRun, EveryTypeTravelsThroughAChainAndTheDefaultRecordsEveryOutput) 
     EXPECT_EQ(r.values.at("b.enum_out")[n], 2.0) << n;
   }
   EXPECT_EQ(system_->components()[system_->order().gauss_seidel.front()].name, "a");
+}
+
+// Channels named in an order that follows the signal table in places (copied as one block) and
+// runs against it in others: each channel still shows its own variable.
+TEST_F(SystemRun, RecordedChannelsInAnyOrderShowTheirOwnVariables) {
+  load(all_types_chain("a", "b"));
+  SystemSetup setup;
+  setup.start_values = {set("a.real_in=1.5"), set("a.int_in=-7"), set("a.string_in=hi"), set("a.enum_in=green")};
+  setup.recorded = {"b.enum_out", "b.int_out", "a.int_out", "a.enum_out", "b.real_out",
+                    "a.real_out", "a.bool_out", "b.string_out", "a.string_out"};
+  const Trajectory r = run(setup, 0.2, 0.1);
+  const std::map<std::string, double> expected{{"a.int_out", -7.0}, {"b.int_out", -7.0}, {"a.enum_out", 2.0},
+                                               {"b.enum_out", 2.0},  {"a.real_out", 2.0}, {"b.real_out", 2.25},
+                                               {"a.bool_out", 0.0}};
+  ASSERT_EQ(r.values.size(), expected.size());
+  for (const auto& [name, value] : expected) {
+    for (const double v : r.values.at(name)) EXPECT_EQ(v, value) << name;
+  }
+  for (const char* name : {"a.string_out", "b.string_out"}) {
+    for (const auto& text : r.texts.at(name)) EXPECT_EQ(text, "hi") << name;
+  }
 }
 
 TEST_F(SystemRun, SystemConnectorsCarryValuesInAndOut) {

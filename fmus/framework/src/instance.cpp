@@ -60,6 +60,13 @@ struct Storage<Type::string> {
   using type = std::string;
 };
 
+// How many of vr[0], vr[1], ... (at most `limit`) continue vr[0] one by one: vr[0], vr[0]+1, ...
+std::size_t ascending_stretch(const fmi2ValueReference vr[], std::size_t limit) {
+  std::size_t m = 1;
+  while (m < limit && vr[m] == vr[0] + m) ++m;
+  return m;
+}
+
 void* storage_of(const Variable& v) {
   switch (v.type) {
     case Type::real: return v.real;
@@ -92,6 +99,11 @@ Instance::Instance(std::string name, const fmi2CallbackFunctions& callbacks, boo
   slots_.reserve(variables.size());
   for (const Variable& v : variables) {  // check_declarations: vr == index, storage matches type
     slots_.push_back({storage_of(v), v.type, v.is_initial_unknown(), settable_modes(v)});
+  }
+  for (std::size_t r = slots_.size(); r-- > 1;) {
+    const ValueSlot& next = slots_[r];
+    ValueSlot& slot = slots_[r - 1];
+    if (next.type == slot.type && next.settable_in == slot.settable_in) slot.run = next.run + 1;
   }
 }
 
@@ -303,20 +315,27 @@ fmi2Status Instance::get_values(Call call, const fmi2ValueReference vr[], std::s
     }
     if (wants_unknown && !refresh_initial_outputs()) return fmi2Error;
   }
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < n;) {
     const fmi2ValueReference r = vr[i];
     if (r >= count || slots[r].type != T) [[unlikely]] {
       lookup(call, r, T);
       return fmi2Error;
     }
-    const Stored& stored = *static_cast<const Stored*>(slots[r].storage);
-    if constexpr (T == Type::boolean) {
-      value[i] = stored ? fmi2True : fmi2False;
-    } else if constexpr (T == Type::string) {
-      value[i] = stored.c_str();
-    } else {
-      value[i] = stored;
-    }
+    // On through r's run while vr ascends one by one: those slots pass r's test.
+    const std::size_t limit = std::min<std::size_t>(n - i, slots[r].run);
+    std::size_t j = 0;
+    do {
+      const Stored& stored = *static_cast<const Stored*>(slots[r + j].storage);
+      if constexpr (T == Type::boolean) {
+        value[i + j] = stored ? fmi2True : fmi2False;
+      } else if constexpr (T == Type::string) {
+        value[i + j] = stored.c_str();
+      } else {
+        value[i + j] = stored;
+      }
+      ++j;
+    } while (j < limit && vr[i + j] == r + j);
+    i += j;
   }
   return fmi2OK;
 }
@@ -331,16 +350,20 @@ fmi2Status Instance::set_values(Call call, const fmi2ValueReference vr[], std::s
   const std::size_t count = slots_.size();
   const ModeMask mode = bit(layer_.mode);
   // All or nothing: check every element before writing any.
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < n;) {
     const fmi2ValueReference r = vr[i];
     if (r >= count || slots[r].type != T) [[unlikely]] {
       lookup(call, r, T);
       return fmi2Error;
     }
     if ((slots[r].settable_in & mode) == 0) [[unlikely]] return refuse_set(call, *model_->variable(r));
+    const std::size_t m = ascending_stretch(vr + i, std::min<std::size_t>(n - i, slots[r].run));
     if constexpr (T == Type::string) {
-      if (value[i] == nullptr) return bad_call(call, model_->variable(r)->name + ": NULL string");
+      for (std::size_t j = 0; j < m; ++j) {
+        if (value[i + j] == nullptr) return bad_call(call, model_->variable(r + j)->name + ": NULL string");
+      }
     }
+    i += m;
   }
   for (std::size_t i = 0; i < n; ++i) {
     Stored& stored = *static_cast<Stored*>(slots[vr[i]].storage);

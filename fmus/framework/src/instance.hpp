@@ -111,6 +111,9 @@ class Instance final : public LogSink {
     Type type = Type::real;
     bool initial_unknown = false;
     ModeMask settable_in = 0;  // the modes in which fmi2Set may write it
+    // Slots r .. r+run-1 share this slot's type and settable_in: a call whose value references
+    // ascend through them needs the checks of the first only.
+    std::uint32_t run = 1;
   };
   std::vector<ValueSlot> slots_;
 };

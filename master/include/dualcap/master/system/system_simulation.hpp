@@ -135,11 +135,13 @@ class SystemSimulation final : public Simulation {
   std::vector<std::pair<Port, model::Value>> system_values_;  // system inputs/parameters
   // Recording.
   std::vector<Channel> channels_;
-  // A channel's copy from its slot: one list per table, so sample() runs four plain loops
-  // instead of a switch per channel.
+  // The copies of channels from their slots: one list per table, so sample() runs four plain
+  // loops instead of a switch per channel; neighbouring channels of neighbouring slots share one
+  // entry (a system's outputs mostly follow its components' declarations).
   struct SampleCopy {
-    std::size_t from = 0;  // into the slot's table
-    std::size_t to = 0;    // into numbers_ (texts_ for strings)
+    std::size_t from = 0;   // into the slot's table
+    std::size_t to = 0;     // into numbers_ (texts_ for strings)
+    std::size_t count = 1;  // channels to, to+1, ... from slots from, from+1, ...
   };
   std::array<std::vector<SampleCopy>, 4> sample_copies_;  // indexed by Table
   std::vector<double> numbers_;
