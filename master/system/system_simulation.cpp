@@ -29,6 +29,10 @@ namespace {
 
 constexpr std::size_t kStringCapacity = 64;  // strings longer than this allocate when they grow
 
+fmi2::fmi2ValueReference value_reference(const System& system, const Port& port) {
+  return system.components()[port.component].model().variables[port.index].value_reference;
+}
+
 // The ports to record: the names asked for, else the system's output connectors, else every
 // output of every component (in component order, then model order).
 std::vector<Port> recorded_ports(const System& system, const std::vector<std::string>& names) {
@@ -136,7 +140,7 @@ Port SystemSimulation::source_of(const Port& port) const {
 }
 
 // The outputs each unit is read for after it steps: coupled, recorded and refinement signals,
-// each once, in order of first need.
+// each once, in ascending value references (the order in which an FMU serves a block fastest).
 std::vector<std::vector<std::size_t>> SystemSimulation::reads_per_unit(std::span<const Port> recorded,
                                                                        std::span<const Port> refine) const {
   std::vector<std::vector<std::size_t>> reads(units_.size());
@@ -148,21 +152,21 @@ std::vector<std::vector<std::size_t>> SystemSimulation::reads_per_unit(std::span
   for (const auto& k : system_->couplings()) want(k.from);
   for (const auto& p : recorded) want(source_of(p));
   for (const auto& p : refine) want(source_of(p));
+  for (std::size_t c = 0; c < reads.size(); ++c) {
+    std::sort(reads[c].begin(), reads[c].end(), [&](std::size_t a, std::size_t b) {
+      return value_reference(*system_, {c, a}) < value_reference(*system_, {c, b});
+    });
+  }
   return reads;
 }
 
-// Unit `c`'s reads in consecutive slots per type, so that one fmi2Get call per type fills them;
-// in ascending value references, the order in which an FMU can serve a block fastest.
+// Unit `c`'s reads in consecutive slots per type, so that one fmi2Get call per type fills them.
 void SystemSimulation::allocate_unit_reads(std::size_t c, std::span<const std::size_t> reads) {
   const auto& model = system_->components()[c].model();
   auto& unit = units_[c];
-  std::vector<std::size_t> ascending(reads.begin(), reads.end());
-  std::sort(ascending.begin(), ascending.end(), [&](std::size_t a, std::size_t b) {
-    return model.variables[a].value_reference < model.variables[b].value_reference;
-  });
   auto allocate = [&](Read& read, Table table, auto accepts, auto& storage) {
     read.first = storage.size();
-    for (const std::size_t v : ascending) {
+    for (const std::size_t v : reads) {
       if (!accepts(model.variables[v].type)) continue;
       read.vr.push_back(model.variables[v].value_reference);
       slots_.push_back({Port{c, v}, Slot{table, storage.size()}});
@@ -188,10 +192,17 @@ void SystemSimulation::allocate_signal_table(std::span<const Port> recorded, std
   }
 }
 
-// Every coupled input of a component, as a position in its unit's fmi2Set block of that type.
+// Every coupled input of a component, as a position in its unit's fmi2Set block of that type;
+// each block in ascending value references, as the reads.
 void SystemSimulation::resolve_coupled_inputs() {
+  std::vector<Coupling> into_components;
   for (const auto& k : system_->couplings()) {
-    if (k.to.is_system()) continue;
+    if (!k.to.is_system()) into_components.push_back(k);
+  }
+  std::sort(into_components.begin(), into_components.end(), [&](const Coupling& a, const Coupling& b) {
+    return value_reference(*system_, a.to) < value_reference(*system_, b.to);
+  });
+  for (const auto& k : into_components) {
     auto& unit = units_[k.to.component];
     const auto& variable = system_->components()[k.to.component].model().variables[k.to.index];
     const Slot from = find_slot(k.from);
@@ -206,26 +217,6 @@ void SystemSimulation::resolve_coupled_inputs() {
       case Table::Boolean: add(unit.boolean_inputs); break;
       case Table::String: add(unit.string_inputs); break;
     }
-  }
-  // Each block in ascending value references, as the reads.
-  auto ascending = [](auto& write) {
-    std::vector<std::size_t> order(write.vr.size());
-    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return write.vr[a] < write.vr[b]; });
-    auto permuted = [&](const auto& v) {
-      std::remove_cvref_t<decltype(v)> out;
-      out.reserve(v.size());
-      for (const std::size_t i : order) out.push_back(v[i]);
-      return out;
-    };
-    write.vr = permuted(write.vr);
-    write.source = permuted(write.source);
-  };
-  for (auto& unit : units_) {
-    ascending(unit.real_inputs);
-    ascending(unit.integer_inputs);
-    ascending(unit.boolean_inputs);
-    ascending(unit.string_inputs);
   }
 }
 
