@@ -81,11 +81,28 @@ if(NOT tinyxml2_FOUND)
 endif()
 find_package(Threads REQUIRED)
 
+# Link-time optimization, in Release builds, of what goes inside the FMUs: the physics
+# libraries, the FMI layer and the units inline across their static libraries (3 % of a
+# communication step on either path, the same results bit for bit; docs/PERFORMANCE.md, ninth
+# pass). Not for the master and the tests: GCC 12 reports false -Wstringop-overflow warnings in
+# std::string concatenations under LTO, and their share of a step is small.
+option(DUALCAP_LTO "Link-time optimization of the physics libraries and the FMUs (Release)" ON)
+set(dualcap_lto OFF)
+if(DUALCAP_LTO)
+  include(CheckIPOSupported)
+  check_ipo_supported(RESULT dualcap_lto OUTPUT dualcap_lto_message LANGUAGES C CXX)
+  if(NOT dualcap_lto)
+    message(STATUS "dualcap: no link-time optimization with this toolchain: ${dualcap_lto_message}")
+  endif()
+endif()
+
 # ---- The architecture: one folder per concept.
+set(CMAKE_INTERPROCEDURAL_OPTIMIZATION_RELEASE ${dualcap_lto})
 add_subdirectory(plant)       # robot + target rigid-body dynamics (Eq. 1), SUNDIALS integration
 add_subdirectory(contact)     # tip-target contact (Eqs. 2-9), target-base distance
 add_subdirectory(controller)  # path tracking (Eqs. 10-22), capture sequence (Sec. 4.2)
 add_subdirectory(fmus)        # FMI 2.0 co-simulation export layer and the three units
+set(CMAKE_INTERPROCEDURAL_OPTIMIZATION_RELEASE OFF)
 add_subdirectory(master)      # FMI 2.0 importer, systems, CLI `dualcap`
 
 if(DUALCAP_BUILD_TESTS)

@@ -27,6 +27,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/LU>  // the 3x3 block determinants
 
+#include "fixed_ldlt.hpp"
 #include "fixed_lu.hpp"
 
 namespace dualcap::controller {
@@ -50,6 +51,16 @@ double damping_squared(double manipulability, double threshold, double lambda0) 
   return lambda0 * lambda0 * ramp * ramp;
 }
 
+// x with a x = b for the damped matrix; LDLT's solve treats vanishing pivots as zero, so x is
+// finite even if a is singular (lambda0 = 0). The fixed-size LDLT gives Eigen's bits.
+Twist6 damped_solve(const Eigen::Matrix<double, 6, 6>& a, const Twist6& b) {
+  if constexpr (detail::FixedLdlt<6>::matches_eigen) {
+    return detail::FixedLdlt<6>(a).solve(b);
+  } else {
+    return a.ldlt().solve(b);
+  }
+}
+
 // Joint rates for the task rates `rhs` = xdot_h^d - drift. Per-arm damping acts on that arm's
 // task rows: phidot = J*^T (J* J*^T + diag(l1^2 I3, l2^2 I3))^-1 rhs. Then J* phidot =
 // rhs - Lambda y, so an undamped arm still gets its command exactly; the matrix is positive
@@ -63,15 +74,14 @@ plant::JointVector resolve_joint_rates(const JStar& jstar, const detail::FixedLu
     // Only with manipulability_threshold = 0: J* exactly singular. Damp both arms.
     const Eigen::Matrix<double, 6, 6> a =
         jstar * jstar.transpose() + fallback_lambda_sq * Eigen::Matrix<double, 6, 6>::Identity();
-    return jstar.transpose() * a.ldlt().solve(rhs);
+    return jstar.transpose() * damped_solve(a, rhs);
   }
   Eigen::Matrix<double, 6, 6> a = jstar * jstar.transpose();
   for (int i = 0; i < 3; ++i) {
     a(i, i) += lambda_sq[0];
     a(3 + i, 3 + i) += lambda_sq[1];
   }
-  // LDLT's solve treats vanishing pivots as zero: finite even if a is singular (lambda0 = 0).
-  return jstar.transpose() * a.ldlt().solve(rhs);
+  return jstar.transpose() * damped_solve(a, rhs);
 }
 
 // The arm the target moves towards: the larger component of v_t along the direction to the tip.

@@ -5,6 +5,7 @@
 
 namespace dualcap::plant::detail {
 
+template <bool bias>
 void evaluate_chain(const PlantParameters& params, const RobotVector& q, const RobotVector& qdot,
                     Chain& chain) {
   chain.base = q.head<2>();
@@ -23,7 +24,7 @@ void evaluate_chain(const PlantParameters& params, const RobotVector& q, const R
     const Vec2 shoulder_offset{c * arm.shoulder.x() - s * arm.shoulder.y(),
                                s * arm.shoulder.x() + c * arm.shoulder.y()};
     out.joint[0] = chain.base + shoulder_offset;
-    out.joint_bias[0] = -theta_rate * theta_rate * shoulder_offset;
+    if constexpr (bias) out.joint_bias[0] = -theta_rate * theta_rate * shoulder_offset;
 
     // docs/MODEL.md §2: absolute direction of link j = 90 deg + theta + sum_{i<=j} phi_i.
     double alpha = std::numbers::pi / 2 + chain.theta;
@@ -33,17 +34,24 @@ void evaluate_chain(const PlantParameters& params, const RobotVector& q, const R
       alpha += q[index::arm(k) + j];
       alpha_rate += qdot[index::arm(k) + j];
       const Vec2 u{std::cos(alpha), std::sin(alpha)};
-      // Bias acceleration of a chain point: -sum_k L_k alpha_dot_k^2 u(alpha_k).
-      const Vec2 centripetal = -alpha_rate * alpha_rate * u;
       out.com[j] = out.joint[j] + link.com_ratio * link.length * u;
-      out.com_bias[j] = out.joint_bias[j] + link.com_ratio * link.length * centripetal;
       out.joint[j + 1] = out.joint[j] + link.length * u;
-      out.joint_bias[j + 1] = out.joint_bias[j] + link.length * centripetal;
+      if constexpr (bias) {
+        // Bias acceleration of a chain point: -sum_k L_k alpha_dot_k^2 u(alpha_k).
+        const Vec2 centripetal = -alpha_rate * alpha_rate * u;
+        out.com_bias[j] = out.joint_bias[j] + link.com_ratio * link.length * centripetal;
+        out.joint_bias[j + 1] = out.joint_bias[j] + link.length * centripetal;
+      }
       out.angle[j] = alpha;
       out.rate[j] = alpha_rate;
     }
   }
 }
+
+template void evaluate_chain<true>(const PlantParameters&, const RobotVector&, const RobotVector&,
+                                   Chain&);
+template void evaluate_chain<false>(const PlantParameters&, const RobotVector&, const RobotVector&,
+                                    Chain&);
 
 Vec2 point_velocity(const Chain& chain, const RobotVector& qdot, int arm, int link, const Vec2& p) {
   Vec2 v = qdot.head<2>() + perp(p - chain.base) * qdot[index::base_theta];

@@ -16,14 +16,18 @@
 
 namespace dualcap::plant::detail {
 
+// No default values: the model builds a fresh chain for each of its four evaluations per
+// communication step, and evaluate_chain writes every member before anything reads it (the bias
+// members only with `bias`; nothing reads them otherwise). Zero-filling them first cost 0.3 k
+// instructions per step.
 struct ArmChain {
   // Joints 1-3 (shoulder, elbow, wrist), then the tip-sphere centre.
-  std::array<Vec2, kLinksPerArm + 1> joint{};
-  std::array<Vec2, kLinksPerArm + 1> joint_bias{};  // Jdot_v qdot of each joint point
-  std::array<Vec2, kLinksPerArm> com{};             // link centres of mass
-  std::array<Vec2, kLinksPerArm> com_bias{};
-  std::array<double, kLinksPerArm> angle{};  // absolute direction of each link (not wrapped)
-  std::array<double, kLinksPerArm> rate{};   // its angular velocity; Jdot_w = 0 (angles linear in q)
+  std::array<Vec2, kLinksPerArm + 1> joint;
+  std::array<Vec2, kLinksPerArm + 1> joint_bias;  // Jdot_v qdot of each joint point
+  std::array<Vec2, kLinksPerArm> com;             // link centres of mass
+  std::array<Vec2, kLinksPerArm> com_bias;
+  std::array<double, kLinksPerArm> angle;  // absolute direction of each link (not wrapped)
+  std::array<double, kLinksPerArm> rate;  // its angular velocity; Jdot_w = 0 (angles linear in q)
 };
 
 struct Chain {
@@ -31,10 +35,12 @@ struct Chain {
   double theta = 0.0;
   double cos_theta = 1.0;
   double sin_theta = 0.0;
-  std::array<ArmChain, kArms> arms{};
+  std::array<ArmChain, kArms> arms;
 };
 
-// Fills chain in place at (q, qdot); allocation free.
+// Fills chain in place at (q, qdot); allocation free. Without `bias`, joint_bias and com_bias
+// are left as they were: the controller's evaluation reads neither (robot_model.cpp).
+template <bool bias = true>
 void evaluate_chain(const PlantParameters& params, const RobotVector& q, const RobotVector& qdot,
                     Chain& chain);
 

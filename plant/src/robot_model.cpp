@@ -53,11 +53,11 @@ void add_link(const Chain& chain, int k, const LinkParameters& link, RobotMatrix
 }
 
 // What evaluate() and evaluate_control() share: the chain, the base rows of H (all of H with
-// `full`), c with `full`, and the tips.
+// `full`), and the tips; with `full` also c, the bias accelerations and the joints.
 template <bool full>
 void evaluate_model(const PlantParameters& params, const RobotVector& q, const RobotVector& qdot,
                     detail::Chain& chain, RobotKinematics& out) {
-  detail::evaluate_chain(params, q, qdot, chain);
+  detail::evaluate_chain<full>(params, q, qdot, chain);
 
   // Eq. (1): H = sum m Jv^T Jv + I Jw^T Jw. The velocity terms are the generalized forces of the
   // bias accelerations, c = sum m Jv^T (Jdot_v qdot); planar bodies have no gyroscopic moment.
@@ -70,7 +70,7 @@ void evaluate_model(const PlantParameters& params, const RobotVector& q, const R
   RobotMatrix& h = out.mass_matrix;
   RobotVector& c = out.velocity_terms;
   if constexpr (full) {
-    h.setZero();
+    h.triangularView<Eigen::Upper>().setZero();  // the mirror below writes the rest
     c.setZero();
   } else {
     h.topRows<3>().setZero();
@@ -106,8 +106,10 @@ void evaluate_model(const PlantParameters& params, const RobotVector& q, const R
     t.pose_twist.angle = arm.angle[kLinksPerArm - 1];
     t.pose_twist.velocity = t.jacobian.topRows<2>() * qdot;
     t.pose_twist.angular_velocity = arm.rate[kLinksPerArm - 1];
-    t.bias_acceleration << arm.joint_bias[kLinksPerArm], 0.0;
-    if constexpr (full) out.joints[k] = arm.joint;
+    if constexpr (full) {
+      t.bias_acceleration << arm.joint_bias[kLinksPerArm], 0.0;
+      out.joints[k] = arm.joint;
+    }
   }
 }
 

@@ -6,13 +6,12 @@
 
 #include <Eigen/LU>
 #include <array>
-#include <bit>
 #include <cmath>
-#include <cstdint>
 #include <limits>
 #include <random>
 #include <string>
 
+#include "bit_difference.hpp"
 #include "fixed_lu.hpp"
 
 namespace dualcap::controller {
@@ -21,27 +20,17 @@ namespace {
 using Matrix6 = Eigen::Matrix<double, 6, 6>;
 using Vector6 = Eigen::Matrix<double, 6, 1>;
 using detail::FixedLu;
-
-std::uint64_t bits(double x) { return std::bit_cast<std::uint64_t>(x); }
+using bitwise::bits;
+using bitwise::first_difference;
 
 // Empty when both give the same bits; otherwise what differs first.
 std::string difference(const Matrix6& a, const Vector6& b) {
   const Eigen::PartialPivLU<Matrix6> eigen(a);
   const FixedLu<6> ours(a);
-  for (int j = 0; j < 6; ++j) {
-    for (int i = 0; i < 6; ++i) {
-      if (bits(eigen.matrixLU()(i, j)) != bits(ours.factors()(i, j))) {
-        return "factor (" + std::to_string(i) + ", " + std::to_string(j) + ")";
-      }
-    }
-  }
-  if (bits(eigen.determinant()) != bits(ours.determinant())) return "determinant";
-  const Vector6 expected = eigen.solve(b);
-  const Vector6 got = ours.solve(b);
-  for (int i = 0; i < 6; ++i) {
-    if (bits(expected[i]) != bits(got[i])) return "solution[" + std::to_string(i) + "]";
-  }
-  return "";
+  std::string first = first_difference(eigen.matrixLU(), ours.factors(), "factor");
+  if (first.empty() && bits(eigen.determinant()) != bits(ours.determinant())) first = "determinant";
+  if (first.empty()) first = first_difference(Vector6(eigen.solve(b)), ours.solve(b), "solution");
+  return first;
 }
 
 TEST(FixedLu, GivesEigensFactorsDeterminantAndSolutionBitForBit) {

@@ -143,6 +143,7 @@ TEST(Kinematics, ControlEvaluationMatchesTheFullOneBitForBit) {
     RobotKinematics full;
     RobotKinematics control;
     control.mass_matrix.setConstant(7.0);  // whatever was there before
+    for (TipKinematics& tip : control.tips) tip.bias_acceleration.setConstant(7.0);
     model.evaluate(q, qdot, full);
     model.evaluate_control(q, qdot, control);
     const Eigen::Matrix<double, 3, kRobotDof> full_rows = full.mass_matrix.topRows<3>();
@@ -152,7 +153,7 @@ TEST(Kinematics, ControlEvaluationMatchesTheFullOneBitForBit) {
       const TipKinematics& a = full.tips[k];
       const TipKinematics& b = control.tips[k];
       EXPECT_TRUE(same_bits(a.jacobian, b.jacobian)) << "trial " << trial;
-      EXPECT_TRUE(same_bits(a.bias_acceleration, b.bias_acceleration)) << "trial " << trial;
+      EXPECT_TRUE((b.bias_acceleration.array() == 7.0).all()) << "left as it was";
       EXPECT_TRUE(same_bits(a.pose_twist.position, b.pose_twist.position)) << "trial " << trial;
       EXPECT_TRUE(same_bits(a.pose_twist.velocity, b.pose_twist.velocity)) << "trial " << trial;
       EXPECT_EQ(a.pose_twist.angle, b.pose_twist.angle);

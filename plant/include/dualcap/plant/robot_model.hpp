@@ -62,9 +62,9 @@ class RobotModel {
 
   void evaluate(const RobotVector& q, const RobotVector& qdot, RobotKinematics& out) const;
   // What generalized_jacobian() and a controller read, bit for bit as evaluate() gives them: the
-  // tips (pose, twist, jacobian, bias acceleration) and the base rows of H (rows 0-2, with the
-  // top-left 3x3 block symmetric). The arm rows of H, c, the joints and the base corners are
-  // left as they were.
+  // tips (pose, twist, jacobian) and the base rows of H (rows 0-2, with the top-left 3x3 block
+  // symmetric). The arm rows of H, c, the tips' bias accelerations, the joints and the base
+  // corners are left as they were: no centripetal terms are computed.
   void evaluate_control(const RobotVector& q, const RobotVector& qdot, RobotKinematics& out) const;
 
   // Eq. (1) solved for the robot accelerations: each arm block of H eliminated onto the base
