@@ -34,13 +34,9 @@ std::string difference(const Matrix6& a, const Vector6& b) {
   return first;
 }
 
-TEST(FixedLdlt, IsTheOrderOfThisBuildsEigen) {
-  // Two-lane packets of doubles (SSE2, NEON): the order fixed_ldlt.hpp reproduces. Elsewhere the
-  // controller falls back to Eigen::LDLT, and the comparisons below still hold for that path.
-  EXPECT_TRUE(FixedLdlt<6>::matches_eigen) << "this build's Eigen packets are not two doubles wide";
-}
-
 TEST(FixedLdlt, GivesEigensFactorsPivotsAndSolutionBitForBit) {
+  // Where Eigen's packets of doubles are not two wide (an AVX build), the controller uses
+  // Eigen::LDLT itself and the order reproduced here is not Eigen's.
   if (!FixedLdlt<6>::matches_eigen) GTEST_SKIP() << "the controller uses Eigen::LDLT here";
   std::mt19937_64 rng(20261219);
   std::uniform_real_distribution<double> entry(-1.0, 1.0);
