@@ -28,33 +28,9 @@
 
 #include <Eigen/Core>
 
-#include "fixed_lu.hpp"  // halving_reduce
+#include "eigen_reductions.hpp"
 
 namespace dualcap::controller::detail {
-
-// Sum of term(i) for i in [start, start + length) in the order Eigen 3.4 reduces a contiguous
-// fixed-size vector with two-lane packets (SSE2 on x86-64, NEON on AArch64): the pairs
-// (t0, t1), (t2, t3), ... added lane by lane in halving order, then the two lanes, then an odd
-// last term: ((t0 + t2) + (t1 + t3)) + t4 for five terms.
-template <int start, int length, class Term>
-double pairwise_lane_sum(const Term& term) {
-  static_assert(length > 0);
-  constexpr int pairs = length / 2;
-  if constexpr (pairs == 0) {
-    return term(start);
-  } else {
-    const auto lane = [&term](int offset) {
-      return halving_reduce<0, pairs>([&term, offset](int m) { return term(start + 2 * m + offset); },
-                                      [](double x, double y) { return x + y; });
-    };
-    const double sum = lane(0) + lane(1);
-    if constexpr (length % 2 == 1) {
-      return sum + term(start + length - 1);
-    } else {
-      return sum;
-    }
-  }
-}
 
 template <int n>
 class FixedLdlt {
@@ -102,7 +78,7 @@ class FixedLdlt {
       if (biggest != k) exchange(k, biggest);
 
       if constexpr (k > 0) {
-        std::array<double, k> t{};
+        std::array<double, k> t;  // every entry written on the next line
         for (int j = 0; j < k; ++j) t[j] = ldl_(j, j) * ldl_(k, j);
         ldl_(k, k) -= ordered_dot<k>(k, t);
         for (int i = k + 1; i < n; ++i) ldl_(i, k) -= ordered_dot<k>(i, t);
@@ -140,8 +116,7 @@ class FixedLdlt {
   template <int row>
   void forward(Vector& x) const {
     if constexpr (row < n) {
-      x[row] -= halving_reduce<0, row>([&](int j) { return ldl_(row, j) * x[j]; },
-                                       [](double p, double q) { return p + q; });
+      x[row] -= halving_sum<0, row>([&](int j) { return ldl_(row, j) * x[j]; });
       forward<row + 1>(x);
     }
   }

@@ -18,21 +18,9 @@
 
 #include <Eigen/Core>
 
-namespace dualcap::controller::detail {
+#include "eigen_reductions.hpp"
 
-// Sum (or product) of term(i) for i in [start, start + length), split in halves as Eigen's
-// unrolled reductions do: ((t0) + (t1 + t2)) + ((t3) + (t4 + t5)) for six terms.
-template <int start, int length, class Term, class Op>
-double halving_reduce(const Term& term, const Op& op) {
-  static_assert(length > 0);
-  if constexpr (length == 1) {
-    return term(start);
-  } else {
-    constexpr int half = length / 2;
-    return op(halving_reduce<start, half>(term, op),
-              halving_reduce<start + half, length - half>(term, op));
-  }
-}
+namespace dualcap::controller::detail {
 
 template <int n>
 class FixedLu {
@@ -65,8 +53,6 @@ class FixedLu {
   const Matrix& factors() const { return lu_; }  // L below the diagonal (unit), U on and above
 
  private:
-  static constexpr auto plus = [](double x, double y) { return x + y; };
-
   // Step k of the elimination; a template so that every loop below has a fixed trip count.
   template <int k>
   void eliminate() {
@@ -95,7 +81,7 @@ class FixedLu {
   template <int row>
   void forward(Vector& x) const {
     if constexpr (row < n) {
-      x[row] -= halving_reduce<0, row>([&](int j) { return lu_(row, j) * x[j]; }, plus);
+      x[row] -= halving_sum<0, row>([&](int j) { return lu_(row, j) * x[j]; });
       forward<row + 1>(x);
     }
   }
@@ -105,7 +91,7 @@ class FixedLu {
     if constexpr (done < n) {
       constexpr int row = n - 1 - done;
       if constexpr (done > 0) {
-        x[row] -= halving_reduce<row + 1, done>([&](int j) { return lu_(row, j) * x[j]; }, plus);
+        x[row] -= halving_sum<row + 1, done>([&](int j) { return lu_(row, j) * x[j]; });
       }
       x[row] /= lu_(row, row);
       backward<done + 1>(x);
