@@ -9,6 +9,7 @@
 #include <nvector/nvector_serial.h>
 
 #include "field_error.hpp"
+#include "model_evaluation.hpp"
 #include "ode_solver.hpp"
 #include "sundials_handles.hpp"
 #include "vector_ops.hpp"
@@ -44,25 +45,37 @@ struct RhsContext {
   // inputs; the outputs published at the communication point need the model at that state, and
   // the restart there evaluates the right-hand side again with the new inputs. The kinematics
   // are the same bits each time, only the accelerations differ: one evaluation serves all three,
-  // and one factor of its H the two solves.
-  const RobotKinematics& kinematics_at(const RobotVector& q, const RobotVector& qdot) {
+  // and one factor of its H the two solves. A right-hand side needs only H, c and the tip
+  // jacobians; what else the outputs read is completed from the kept chain when they ask.
+  const RobotKinematics& dynamics_at(const RobotVector& q, const RobotVector& qdot) {
     if (!kinematics_valid || !same_bits(q, kinematics_q) || !same_bits(qdot, kinematics_qdot)) {
-      model->evaluate(q, qdot, kinematics);
+      detail::evaluate_dynamics(model->parameters(), q, qdot, chain, kinematics);
       factor = model->factor_mass_matrix(kinematics);
       kinematics_q = q;
       kinematics_qdot = qdot;
       kinematics_valid = true;
+      kinematics_complete = false;
+    }
+    return kinematics;
+  }
+  const RobotKinematics& kinematics_at(const RobotVector& q, const RobotVector& qdot) {
+    dynamics_at(q, qdot);
+    if (!kinematics_complete) {
+      detail::complete_kinematics(model->parameters(), chain, qdot, kinematics);
+      kinematics_complete = true;
     }
     return kinematics;
   }
   static bool same_bits(const RobotVector& a, const RobotVector& b) {
     return std::memcmp(a.data(), b.data(), sizeof(double) * kRobotDof) == 0;
   }
+  detail::Chain chain;  // of the kinematics below
   RobotKinematics kinematics;
   MassMatrixFactor factor;  // of kinematics.mass_matrix
   RobotVector kinematics_q = RobotVector::Zero();
   RobotVector kinematics_qdot = RobotVector::Zero();
   bool kinematics_valid = false;
+  bool kinematics_complete = false;
 };
 
 // Eq. (1) for the robot and the free target, the kinematics at the state given.
@@ -84,7 +97,7 @@ int plant_rhs(double t, N_Vector y, N_Vector ydot, void* user_data) {
     ctx.law->evaluate(t, ctx.state, *ctx.inputs, ctx.law_inputs);
     inputs = &ctx.law_inputs;
   }
-  const RobotKinematics& kin = ctx.kinematics_at(ctx.state.robot_q(), ctx.state.robot_qdot());
+  const RobotKinematics& kin = ctx.dynamics_at(ctx.state.robot_q(), ctx.state.robot_qdot());
   plant_accelerations(*ctx.model, *inputs, kin, ctx.factor, ctx.qddot);
   Eigen::Map<Eigen::Matrix<double, kStateSize, 1>> out(N_VGetArrayPointer(ydot));
   out.head<kPlantDof>() = ctx.state.qdot;

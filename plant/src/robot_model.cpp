@@ -6,6 +6,7 @@
 #include <Eigen/LU>
 
 #include "chain.hpp"
+#include "model_evaluation.hpp"
 
 namespace dualcap::plant {
 using detail::ArmChain;
@@ -52,8 +53,32 @@ void add_link(const Chain& chain, int k, const LinkParameters& link, RobotMatrix
   }
 }
 
-// What evaluate() and evaluate_control() share: the chain, the base rows of H (all of H with
-// `full`), and the tips; with `full` also c, the bias accelerations and the joints.
+// Tip k's jacobian: v = xdot_b + perp(p - p_b) thetadot + sum_i perp(p - p_i) phidot_i (chain.hpp).
+void fill_tip_jacobian(const Chain& chain, int k, TipJacobian& jacobian) {
+  const ArmChain& arm = chain.arms[k];
+  const Vec2& tip = arm.joint[kLinksPerArm];
+  jacobian.setZero();
+  jacobian(0, index::base_x) = 1.0;
+  jacobian(1, index::base_y) = 1.0;
+  jacobian.block<2, 1>(0, index::base_theta) = perp(tip - chain.base);
+  jacobian(2, index::base_theta) = 1.0;
+  for (int i = 0; i < kLinksPerArm; ++i) {
+    jacobian.block<2, 1>(0, index::arm(k) + i) = perp(tip - arm.joint[i]);
+    jacobian(2, index::arm(k) + i) = 1.0;
+  }
+}
+
+// Tip k's pose and twist, from its jacobian.
+void fill_tip_pose(const Chain& chain, int k, const RobotVector& qdot, TipKinematics& t) {
+  const ArmChain& arm = chain.arms[k];
+  t.pose_twist.position = arm.joint[kLinksPerArm];
+  t.pose_twist.angle = arm.angle[kLinksPerArm - 1];
+  t.pose_twist.velocity = t.jacobian.topRows<2>() * qdot;
+  t.pose_twist.angular_velocity = arm.rate[kLinksPerArm - 1];
+}
+
+// What the dynamics and the controller's evaluation share: the chain, the base rows of H (all
+// of H and c with `full`, the dynamics) and the tip jacobians.
 template <bool full>
 void evaluate_model(const PlantParameters& params, const RobotVector& q, const RobotVector& qdot,
                     detail::Chain& chain, RobotKinematics& out) {
@@ -88,44 +113,30 @@ void evaluate_model(const PlantParameters& params, const RobotVector& q, const R
   for (int col = 0; col < mirrored; ++col) {
     for (int row = col + 1; row < mirrored; ++row) h(row, col) = h(col, row);
   }
-
-  for (int k = 0; k < kArms; ++k) {
-    const detail::ArmChain& arm = chain.arms[k];
-    const Vec2& tip = arm.joint[kLinksPerArm];
-    TipKinematics& t = out.tips[k];
-    t.jacobian.setZero();
-    t.jacobian(0, index::base_x) = 1.0;
-    t.jacobian(1, index::base_y) = 1.0;
-    t.jacobian.block<2, 1>(0, index::base_theta) = perp(tip - chain.base);
-    t.jacobian(2, index::base_theta) = 1.0;
-    for (int i = 0; i < kLinksPerArm; ++i) {
-      t.jacobian.block<2, 1>(0, index::arm(k) + i) = perp(tip - arm.joint[i]);
-      t.jacobian(2, index::arm(k) + i) = 1.0;
-    }
-    t.pose_twist.position = tip;
-    t.pose_twist.angle = arm.angle[kLinksPerArm - 1];
-    t.pose_twist.velocity = t.jacobian.topRows<2>() * qdot;
-    t.pose_twist.angular_velocity = arm.rate[kLinksPerArm - 1];
-    if constexpr (full) {
-      t.bias_acceleration << arm.joint_bias[kLinksPerArm], 0.0;
-      out.joints[k] = arm.joint;
-    }
-  }
+  for (int k = 0; k < kArms; ++k) fill_tip_jacobian(chain, k, out.tips[k].jacobian);
 }
 
 }  // namespace
 
-RobotModel::RobotModel(const PlantParameters& params) : params_(params) { params_.validate(); }
+namespace detail {
 
-void RobotModel::evaluate(const RobotVector& q, const RobotVector& qdot,
-                          RobotKinematics& out) const {
-  Chain chain;
-  evaluate_model<true>(params_, q, qdot, chain, out);
+void evaluate_dynamics(const PlantParameters& params, const RobotVector& q,
+                       const RobotVector& qdot, Chain& chain, RobotKinematics& out) {
+  evaluate_model<true>(params, q, qdot, chain, out);
+}
 
+void complete_kinematics(const PlantParameters& params, const Chain& chain,
+                         const RobotVector& qdot, RobotKinematics& out) {
+  for (int k = 0; k < kArms; ++k) {
+    const ArmChain& arm = chain.arms[k];
+    fill_tip_pose(chain, k, qdot, out.tips[k]);
+    out.tips[k].bias_acceleration << arm.joint_bias[kLinksPerArm], 0.0;
+    out.joints[k] = arm.joint;
+  }
   const double cs = chain.cos_theta;
   const double sn = chain.sin_theta;
-  const double hw = 0.5 * params_.base.width;
-  const double hd = 0.5 * params_.base.depth;
+  const double hw = 0.5 * params.base.width;
+  const double hd = 0.5 * params.base.depth;
   const std::array<Vec2, 4> corners{Vec2{-hw, -hd}, Vec2{hw, -hd}, Vec2{hw, hd}, Vec2{-hw, hd}};
   for (int i = 0; i < 4; ++i) {
     out.base_corners[i] = chain.base + Vec2{cs * corners[i].x() - sn * corners[i].y(),
@@ -133,10 +144,22 @@ void RobotModel::evaluate(const RobotVector& q, const RobotVector& qdot,
   }
 }
 
+}  // namespace detail
+
+RobotModel::RobotModel(const PlantParameters& params) : params_(params) { params_.validate(); }
+
+void RobotModel::evaluate(const RobotVector& q, const RobotVector& qdot,
+                          RobotKinematics& out) const {
+  Chain chain;
+  detail::evaluate_dynamics(params_, q, qdot, chain, out);
+  detail::complete_kinematics(params_, chain, qdot, out);
+}
+
 void RobotModel::evaluate_control(const RobotVector& q, const RobotVector& qdot,
                                   RobotKinematics& out) const {
   Chain chain;
   evaluate_model<false>(params_, q, qdot, chain, out);
+  for (int k = 0; k < kArms; ++k) fill_tip_pose(chain, k, qdot, out.tips[k]);
 }
 
 MassMatrixFactor RobotModel::factor_mass_matrix(const RobotKinematics& kin) const {
