@@ -16,10 +16,10 @@
 
 namespace dualcap::plant::detail {
 
-// No default values: the model builds a fresh chain for each of its four evaluations per
-// communication step, and evaluate_chain writes every member before anything reads it (the bias
-// members only with `bias`; nothing reads them otherwise). Zero-filling them first cost 0.3 k
-// instructions per step.
+// No default values: each of the four evaluations per communication step writes a chain (a
+// fresh one, or the integrator's kept one), and evaluate_chain writes every member before
+// anything reads it (the bias members only with `bias`; nothing reads them otherwise).
+// Zero-filling them first cost 0.3 k instructions per step.
 struct ArmChain {
   // Joints 1-3 (shoulder, elbow, wrist), then the tip-sphere centre.
   std::array<Vec2, kLinksPerArm + 1> joint;
