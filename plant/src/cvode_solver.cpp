@@ -30,25 +30,18 @@ struct CvodeFree {
   void operator()(void* memory) const { CVodeFree(&memory); }
 };
 
-// What CVODE's callbacks reach through its user_data: the plant's right-hand side, and what
-// the jacobian needs of the integrator.
-struct Callbacks {
-  RhsFunction rhs = nullptr;
-  void* rhs_data = nullptr;
+// What CVODE's callbacks reach through its user_data (a CallbackData): the plant's right-hand
+// side and the tolerances, and what the jacobian needs of the integrator.
+struct Callbacks : CallbackData {
   void* memory = nullptr;
   N_Vector weights = nullptr;  // error weights, fetched for the difference increments
 };
-
-int forward_rhs(double t, N_Vector y, N_Vector ydot, void* self) {
-  const auto& c = *static_cast<Callbacks*>(self);
-  return c.rhs(t, y, ydot, c.rhs_data);
-}
 
 // Forward-difference jacobian, column by column with CVODE's own increments. CVODE's built-in
 // version allocates a vector header on every call; this one works in the scratch vectors.
 int difference_jacobian(double t, N_Vector y, N_Vector fy, SUNMatrix jacobian, void* self,
                         N_Vector perturbed, N_Vector f_perturbed, N_Vector /*unused*/) {
-  const auto& c = *static_cast<Callbacks*>(self);
+  const auto& c = static_cast<const Callbacks&>(*static_cast<const CallbackData*>(self));
   CVodeGetErrWeights(c.memory, c.weights);
   double h = 0.0;
   CVodeGetCurrentStep(c.memory, &h);
@@ -84,6 +77,8 @@ class CvodeSolver final : public OdeSolver {
     if (!weights_) throw std::runtime_error("N_VClone failed");
     callbacks_.rhs = rhs;
     callbacks_.rhs_data = user_data;
+    callbacks_.relative_tolerance = settings.relative_tolerance;
+    callbacks_.absolute_tolerance = settings.absolute_tolerance;
     callbacks_.weights = weights_.get();
     const bool adams = settings.method == IntegratorMethod::cvode_adams;
     memory_.reset(CVodeCreate(adams ? CV_ADAMS : CV_BDF, context));
@@ -92,9 +87,8 @@ class CvodeSolver final : public OdeSolver {
     callbacks_.memory = mem;
     check_cvode_setup(CVodeSetErrHandlerFn(mem, &SolverLog::record, &log), "CVodeSetErrHandlerFn");
     check_cvode_setup(CVodeInit(mem, &forward_rhs, 0.0, y), "CVodeInit");
-    check_cvode_setup(CVodeSetUserData(mem, &callbacks_), "CVodeSetUserData");
-    check_cvode_setup(CVodeSStolerances(mem, settings.relative_tolerance, settings.absolute_tolerance),
-                "CVodeSStolerances");
+    check_cvode_setup(CVodeSetUserData(mem, static_cast<CallbackData*>(&callbacks_)), "CVodeSetUserData");
+    check_cvode_setup(CVodeWFtolerances(mem, &error_weights), "CVodeWFtolerances");
     check_cvode_setup(CVodeSetMaxNumSteps(mem, settings.max_internal_steps), "CVodeSetMaxNumSteps");
     if (settings.order > 0) check_cvode_setup(CVodeSetMaxOrd(mem, settings.order), "CVodeSetMaxOrd");
     if (adams) {

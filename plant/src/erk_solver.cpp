@@ -25,14 +25,13 @@ class ErkSolver final : public OdeSolver {
  public:
   ErkSolver(SUNContext context, N_Vector y, RhsFunction rhs, void* user_data,
             const IntegratorSettings& settings, SolverLog& log)
-      : rhs_(rhs) {
-    memory_.reset(ERKStepCreate(rhs, 0.0, y, context));
+      : callbacks_{rhs, user_data, settings.relative_tolerance, settings.absolute_tolerance} {
+    memory_.reset(ERKStepCreate(&forward_rhs, 0.0, y, context));
     if (!memory_) throw std::runtime_error("ERKStepCreate failed");
     void* mem = memory_.get();
     check_arkode_setup(ERKStepSetErrHandlerFn(mem, &SolverLog::record, &log), "ERKStepSetErrHandlerFn");
-    check_arkode_setup(ERKStepSetUserData(mem, user_data), "ERKStepSetUserData");
-    check_arkode_setup(ERKStepSStolerances(mem, settings.relative_tolerance, settings.absolute_tolerance),
-                "ERKStepSStolerances");
+    check_arkode_setup(ERKStepSetUserData(mem, &callbacks_), "ERKStepSetUserData");
+    check_arkode_setup(ERKStepWFtolerances(mem, &error_weights), "ERKStepWFtolerances");
     check_arkode_setup(ERKStepSetMaxNumSteps(mem, settings.max_internal_steps), "ERKStepSetMaxNumSteps");
     if (settings.order > 0) {
       check_arkode_setup(ERKStepSetOrder(mem, settings.order), "ERKStepSetOrder");
@@ -50,7 +49,7 @@ class ErkSolver final : public OdeSolver {
 
   int restart(double t0, N_Vector y0, double initial_step, double stop_time) override {
     void* mem = memory_.get();
-    int flag = ERKStepReInit(mem, rhs_, t0, y0);
+    int flag = ERKStepReInit(mem, &forward_rhs, t0, y0);
     if (flag == ARK_SUCCESS) flag = ERKStepSetInitStep(mem, initial_step);
     if (flag == ARK_SUCCESS) flag = ERKStepSetStopTime(mem, stop_time);
     return flag;
@@ -79,7 +78,7 @@ class ErkSolver final : public OdeSolver {
   }
 
  private:
-  RhsFunction rhs_;
+  CallbackData callbacks_;  // its user_data: declared before memory_, freed after it
   std::unique_ptr<void, ErkFree> memory_;
 };
 

@@ -89,7 +89,8 @@ void plant_accelerations(const RobotModel& model, const PlantInputs& inputs,
 
 int plant_rhs(double t, N_Vector y, N_Vector ydot, void* user_data) {
   auto& ctx = *static_cast<RhsContext*>(user_data);
-  const Eigen::Map<const Eigen::Matrix<double, kStateSize, 1>> in(N_VGetArrayPointer(y));
+  // The steppers' vectors are clones of the serial y: their data without a call through the ops.
+  const Eigen::Map<const Eigen::Matrix<double, kStateSize, 1>> in(NV_DATA_S(y));
   ctx.state.q = in.head<kPlantDof>();
   ctx.state.qdot = in.tail<kPlantDof>();
   const PlantInputs* inputs = ctx.inputs;
@@ -99,7 +100,7 @@ int plant_rhs(double t, N_Vector y, N_Vector ydot, void* user_data) {
   }
   const RobotKinematics& kin = ctx.dynamics_at(ctx.state.robot_q(), ctx.state.robot_qdot());
   plant_accelerations(*ctx.model, *inputs, kin, ctx.factor, ctx.qddot);
-  Eigen::Map<Eigen::Matrix<double, kStateSize, 1>> out(N_VGetArrayPointer(ydot));
+  Eigen::Map<Eigen::Matrix<double, kStateSize, 1>> out(NV_DATA_S(ydot));
   out.head<kPlantDof>() = ctx.state.qdot;
   out.tail<kPlantDof>() = ctx.qddot;
   // Recoverable error: the solver retries with a smaller step and reports if that cannot help.
@@ -169,12 +170,12 @@ struct PlantIntegrator::Impl {
   }
 
   void load_y() {
-    Eigen::Map<Eigen::Matrix<double, kStateSize, 1>> v(N_VGetArrayPointer(y.get()));
+    Eigen::Map<Eigen::Matrix<double, kStateSize, 1>> v(NV_DATA_S(y.get()));
     v.head<kPlantDof>() = state.q;
     v.tail<kPlantDof>() = state.qdot;
   }
   void store_y() {
-    const Eigen::Map<const Eigen::Matrix<double, kStateSize, 1>> v(N_VGetArrayPointer(y.get()));
+    const Eigen::Map<const Eigen::Matrix<double, kStateSize, 1>> v(NV_DATA_S(y.get()));
     state.q = v.head<kPlantDof>();
     state.qdot = v.tail<kPlantDof>();
   }
@@ -227,10 +228,9 @@ AdvanceResult PlantIntegrator::advance(double end_time) {
   m.log.clear();
   m.load_y();
   int flag = m.solver->restart(m.time, m.y.get(), m.next_step_hint, end_time);
-  const long evaluations_before = m.solver->rhs_evaluations();
   double reached = m.time;
   if (flag >= 0) flag = m.solver->evolve(end_time, m.y.get(), reached);
-  result.rhs_evaluations = m.solver->rhs_evaluations() - evaluations_before;
+  result.rhs_evaluations = m.solver->rhs_evaluations();
 
   if (flag < 0) {
     result.ok = false;

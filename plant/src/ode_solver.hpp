@@ -10,6 +10,7 @@
 #include <sundials/sundials_nvector.h>
 
 #include "dualcap/plant/integrator.hpp"
+#include "vector_ops.hpp"
 
 namespace dualcap::plant::detail {
 
@@ -34,6 +35,27 @@ class SolverLog {
 
 using RhsFunction = int (*)(double t, N_Vector y, N_Vector ydot, void* user_data);
 
+// What a stepper's callbacks reach through its user_data, which its error-weight function gets
+// too: the plant's right-hand side with its own data, and the scalar tolerances.
+struct CallbackData {
+  RhsFunction rhs = nullptr;
+  void* rhs_data = nullptr;
+  double relative_tolerance = 0.0;
+  double absolute_tolerance = 0.0;
+};
+
+inline int forward_rhs(double t, N_Vector y, N_Vector ydot, void* callback_data) {
+  const auto& c = *static_cast<const CallbackData*>(callback_data);
+  return c.rhs(t, y, ydot, c.rhs_data);
+}
+
+// The steppers' own weights for scalar tolerances, set at every restart (and by CVODE after
+// every step), in one pass instead of four vector operations and a minimum: the same bits.
+inline int error_weights(N_Vector y, N_Vector weights, void* callback_data) {
+  const auto& c = *static_cast<const CallbackData*>(callback_data);
+  return scalar_tolerance_weights(y, c.relative_tolerance, c.absolute_tolerance, weights);
+}
+
 class OdeSolver {
  public:
   virtual ~OdeSolver() = default;
@@ -43,7 +65,9 @@ class OdeSolver {
   // Integrates to t_out; y receives the solution at reached_time. Negative flag = failure.
   virtual int evolve(double t_out, N_Vector y, double& reached_time) = 0;
   virtual double proposed_step() const = 0;           // what the step controller would try next
-  virtual long rhs_evaluations() const = 0;           // cumulative, including jacobian differencing
+  // Since the last restart, jacobian differencing included: ReInit zeroes the counts (CVODE
+  // those of its linear solver in the first evolve after it, so nothing is read before that).
+  virtual long rhs_evaluations() const = 0;
   virtual std::string flag_name(int flag) const = 0;  // failure path only: allocates
 };
 

@@ -124,7 +124,26 @@ realtype wrms_norm(N_Vector x, N_Vector w) {
   return std::sqrt(sum / static_cast<realtype>(n));
 }
 
+template <sunindextype length>
+void tolerance_weights_n(const realtype* yd, realtype rtol, realtype atol, realtype* wd,
+                         sunindextype n = length) {
+  if constexpr (length > 0) n = length;
+  for (sunindextype j = 0; j < n; ++j) wd[j] = 1.0 / (rtol * std::abs(yd[j]) + atol);
+}
+
 }  // namespace
+
+int scalar_tolerance_weights(N_Vector y, realtype rtol, realtype atol, N_Vector w) {
+  // Every denominator is >= atol: their check of the smallest can fail only when this one does.
+  if (!(rtol >= 0.0) || !(atol > 0.0)) return -1;
+  const sunindextype n = NV_LENGTH_S(w);
+  if (n == kPlantStateLength) {
+    tolerance_weights_n<kPlantStateLength>(NV_DATA_S(y), rtol, atol, NV_DATA_S(w));
+  } else {
+    tolerance_weights_n<0>(NV_DATA_S(y), rtol, atol, NV_DATA_S(w), n);
+  }
+  return 0;
+}
 
 void install_fast_serial_ops(N_Vector v) {
   v->ops->nvscale = &scale;

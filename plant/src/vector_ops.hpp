@@ -12,4 +12,10 @@ namespace dualcap::plant::detail {
 // be a serial vector (N_VNew_Serial).
 void install_fast_serial_ops(N_Vector v);
 
+// w = 1 / (rtol |y| + atol), the error weights of scalar tolerances, in one pass: what CVODE and
+// ARKODE compute at every restart with four vector operations (|y|, scaled, shifted, inverted)
+// and a check of the smallest denominator. -1 for tolerances that could make a denominator
+// <= 0, rtol < 0 or atol <= 0 (IntegratorSettings rejects them earlier); w is then unchanged.
+int scalar_tolerance_weights(N_Vector y, realtype rtol, realtype atol, N_Vector w);
+
 }  // namespace dualcap::plant::detail

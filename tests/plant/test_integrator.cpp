@@ -197,6 +197,22 @@ TEST_P(EachMethod, KinematicsAreTheModelAtTheCurrentState) {
   EXPECT_EQ(checks, 34);
 }
 
+// Each advance reports the right-hand sides of its own interval, jacobian differencing included:
+// at least the stages of one step, and for CVODE BDF one jacobian of 24 columns on top (the
+// restart drops the old one). CVODE zeroes its jacobian count only inside the first evolve
+// after a restart: a count taken before it and subtracted lost those 24 from the 2nd interval on.
+TEST_P(EachMethod, EveryAdvanceCountsTheRightHandSidesOfItsOwnInterval) {
+  const PlantParameters p = PlantParameters::paper();
+  PlantIntegrator it(p, settings_for(GetParam()));
+  it.reset(0.0, testing::moving_start(p));
+  int advances = 0;
+  EXPECT_TRUE(run_steps(it, 50, true, [&](const PlantIntegrator&, const AdvanceResult& r) {
+    ++advances;
+    EXPECT_GE(r.rhs_evaluations, GetParam() == IntegratorMethod::cvode_bdf ? 25 : 2) << "advance " << advances;
+  }));
+  EXPECT_EQ(advances, 50);
+}
+
 INSTANTIATE_TEST_SUITE_P(AllMethods, EachMethod, ::testing::ValuesIn(kMethods),
                          [](const auto& info) { return method_name(info.param); });
 

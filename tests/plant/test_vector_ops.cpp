@@ -125,5 +125,21 @@ TEST_F(VectorOps, ScaleNormAndErrorWeightOperationsMatch) {
   EXPECT_GT(N_VWrmsNorm(f(0), f(5)), 0.0);  // not vacuous: the operands are not all zero
 }
 
+TEST_F(VectorOps, ScalarToleranceWeightsAreTheSteppersFourOperationsInOnePass) {
+  // CVODE's and ARKODE's weights for scalar tolerances: |y|, times rtol, plus atol, inverted.
+  const double rtol = 1e-7;
+  const double atol = 1e-9;
+  N_VAbs(s(0), s(1));
+  N_VScale(rtol, s(1), s(1));
+  N_VAddConst(s(1), atol, s(1));
+  N_VInv(s(1), s(2));
+  ASSERT_EQ(detail::scalar_tolerance_weights(s(0), rtol, atol, s(3)), 0);
+  EXPECT_TRUE(same_bits(s(2), s(3)));
+  EXPECT_EQ(NV_Ith_S(s(3), 3), 1.0 / atol);  // y_3 = 0: the absolute tolerance alone
+  // Tolerances that could give a denominator <= 0 fail (theirs fail here too: y_3 = 0).
+  EXPECT_EQ(detail::scalar_tolerance_weights(s(0), rtol, 0.0, s(3)), -1);
+  EXPECT_EQ(detail::scalar_tolerance_weights(s(0), -rtol, atol, s(3)), -1);
+}
+
 }  // namespace
 }  // namespace dualcap::plant
