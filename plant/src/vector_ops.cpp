@@ -89,7 +89,9 @@ int linear_combination(int nvec, realtype* c, N_Vector* x, N_Vector z) {
   return 0;
 }
 
-// z = |x|, z = 1 / x, z = x + b: the error weights, set at every restart and after every step.
+// z = |x|, z = 1 / x, z = x + b: the steps of SUNDIALS' own error weights. The steppers take
+// theirs from scalar_tolerance_weights (below) since ERKStepWFtolerances/CVodeWFtolerances; of
+// these, |x| and 1 / x remain in the initial-step bound of each run's first interval.
 void abs_value(N_Vector x, N_Vector z) {
   const sunindextype n = NV_LENGTH_S(z);
   const realtype* xd = NV_DATA_S(x);
