@@ -1,5 +1,9 @@
 include(GoogleTest)
 
+# Compile options of the test executables' own sources only, after the tree's; the libraries
+# under test keep the tree's. The ASan+UBSan tree leaves UBSan out of them (.ci/sanitizer-builds).
+set(DUALCAP_TEST_COMPILE_OPTIONS "" CACHE STRING "Extra compile options of the test executables' sources (;-list)")
+
 # dualcap_add_test(NAME SOURCES a.cpp b.cpp LIBS x y): one GoogleTest executable, its cases
 # registered with CTest one by one.
 # COST: CTest starts the costlier tests first under -j (a fresh tree has no timings of its own);
@@ -8,6 +12,7 @@ include(GoogleTest)
 function(dualcap_add_test name)
   cmake_parse_arguments(ARG "" "COST" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
+  target_compile_options(${name} PRIVATE ${DUALCAP_TEST_COMPILE_OPTIONS})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main Threads::Threads)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/support)
   set(properties LABELS "${name}")

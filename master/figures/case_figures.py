@@ -169,16 +169,35 @@ def angular_velocity(tr, out):
 
 
 def animation(tr, out, frames, fps):
+    """The GIF by blitting: the layout, axes, ticks and title are the same in every frame, so they
+    are drawn once; each frame restores them and draws only the moving artists. A full redraw per
+    frame (matplotlib's FuncAnimation.save draws each frame about three times, with the layout
+    engine each time) made `dualcap case 3`'s figures ten times slower (docs/PERFORMANCE.md)."""
     import matplotlib.pyplot as plt
-    from matplotlib.animation import FuncAnimation, PillowWriter
+    from PIL import Image
     n = len(tr)
     chosen = sorted({round(k * (n - 1) / max(1, frames - 1)) for k in range(min(frames, n))})
-    fig, ax = plt.subplots(figsize=(5.0, 4.2), constrained_layout=True)
+    fig, ax = plt.subplots(figsize=(5.0, 4.2), dpi=80, constrained_layout=True)
     scene = Scene(ax, tr)
     ax.set_title(title_of(tr).split(" -- ")[0], fontsize=8)
-    anim = FuncAnimation(fig, scene.update, frames=chosen, blit=False)
-    anim.save(os.path.join(out, "animation.gif"), writer=PillowWriter(fps=fps), dpi=80)
+    # The order of a full draw: by z-order, then in the order the artists were added to the axes.
+    rank = {a: k for k, a in enumerate(ax.get_children())}
+    moving = sorted(scene.update(chosen[0]), key=lambda a: (a.get_zorder(), rank[a]))
+    for a in moving:
+        a.set_animated(True)  # left out of the background
+    fig.canvas.draw()  # lays the figure out once and draws the background
+    background = fig.canvas.copy_from_bbox(fig.bbox)
+    size = fig.canvas.get_width_height()
+    images = []
+    for i in chosen:
+        fig.canvas.restore_region(background)
+        scene.update(i)
+        for a in moving:
+            ax.draw_artist(a)
+        images.append(Image.frombuffer("RGBA", size, fig.canvas.buffer_rgba(), "raw", "RGBA", 0, 1).copy())
     plt.close(fig)
+    images[0].save(os.path.join(out, "animation.gif"), save_all=True, append_images=images[1:],
+                   duration=int(1000 / fps), loop=0)
 
 
 def main():

@@ -6,7 +6,6 @@
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
-#include <memory>
 #include <new>
 
 #include "dualcap/contact/base_proximity.hpp"
@@ -40,9 +39,10 @@ TEST(ContactAllocation, EvaluationsAllocateNothing) {
 // The counter itself works: otherwise the test above proves nothing.
 TEST(ContactAllocation, CounterSeesAnAllocation) {
   const long before = allocation_count.load();
-  auto box = std::make_unique<double>(1.0);
+  // A direct call of operator new, which, unlike a new-expression, no compiler may elide.
+  void* probe = ::operator new(sizeof(double));
+  ::operator delete(probe);
   EXPECT_GT(allocation_count.load() - before, 0);
-  EXPECT_EQ(*box, 1.0);
 }
 
 }  // namespace

@@ -37,8 +37,10 @@ TEST(CaptureController, StepDoesNotAllocate) {
   in.q[plant::index::arm1 + 1] = 0.0;
   controller.step(in);
   EXPECT_EQ(allocations.load() - before, 0);
-  // The counter works: a heap allocation is seen.
-  auto probe = std::make_unique<double>(1.0);
+  // The counter works: a heap allocation is seen (a direct call of operator new, which, unlike a
+  // new-expression, no compiler may elide).
+  void* probe = ::operator new(sizeof(double));
+  ::operator delete(probe);
   EXPECT_GT(allocations.load() - before, 0);
 }
 

@@ -25,6 +25,45 @@ bool starts_with_bytes(const std::filesystem::path& file, const std::string& mag
 
 const std::string kPng("\x89PNG\r\n\x1a\n", 8);
 
+// The screen size and the number of images of a GIF file, from its block structure; frames is
+// -1 when the blocks do not parse up to the trailer.
+struct GifShape {
+  int width = 0, height = 0, frames = -1;
+};
+
+GifShape gif_shape(const std::string& gif) {
+  GifShape shape;
+  if (gif.size() < 13 || gif.compare(0, 6, "GIF89a") != 0) return shape;
+  const auto byte = [&](std::size_t at) { return at < gif.size() ? static_cast<unsigned char>(gif[at]) : 0u; };
+  shape.width = static_cast<int>(byte(6) | byte(7) << 8);
+  shape.height = static_cast<int>(byte(8) | byte(9) << 8);
+  const auto colour_table = [&](unsigned packed) { return (packed & 0x80u) ? 3u << ((packed & 7u) + 1) : 0u; };
+  std::size_t at = 13 + colour_table(byte(10));
+  const auto skip_sub_blocks = [&] {
+    while (at < gif.size() && byte(at) != 0) at += byte(at) + 1u;
+    ++at;  // the terminating empty block
+  };
+  int images = 0;
+  while (at < gif.size()) {
+    const unsigned kind = byte(at++);
+    if (kind == 0x3B) {  // trailer
+      shape.frames = images;
+      return shape;
+    }
+    if (kind == 0x21) {  // extension: its label, then sub-blocks
+      ++at;
+      skip_sub_blocks();
+    } else if (kind == 0x2C) {  // image: descriptor, local colour table, LZW code size, data
+      at += 9 + colour_table(byte(at + 8)) + 1;
+      skip_sub_blocks();
+      ++images;
+    } else {
+      return shape;
+    }
+  }
+  return shape;
+}
+
 // The text after "key": up to the end of its line, without a trailing comma.
 std::string json_field(const std::string& json, const std::string& key) {
   const auto at = json.find("\"" + key + "\": ");
@@ -62,7 +101,12 @@ TEST(CaseCommand, WritesTrajectorySummaryAndFigures) {
   if (!support::python_has_matplotlib()) GTEST_SKIP() << "/usr/bin/python3 has no matplotlib (python3-matplotlib)";
   EXPECT_TRUE(starts_with_bytes(dir / "c3/snapshots.png", kPng)) << r.err;
   EXPECT_TRUE(starts_with_bytes(dir / "c3/angular_velocity.png", kPng)) << r.err;
-  EXPECT_TRUE(starts_with_bytes(dir / "c3/animation.gif", "GIF89a")) << r.err;
+  // 150 frames (the default --frames; the trajectory has more rows), each one different from
+  // the one before it (Pillow merges equal neighbours into one), at 5.0 x 4.2 in and 80 dpi.
+  const GifShape gif = gif_shape(support::read_text(dir / "c3/animation.gif"));
+  EXPECT_EQ(gif.frames, 150) << r.err;
+  EXPECT_EQ(gif.width, 400);
+  EXPECT_EQ(gif.height, 336);
 }
 
 TEST(CaseCommand, SetChangesTheRunAndBadNamesAreRefusedWithTheList) {

@@ -7,7 +7,6 @@
 
 #include <cmath>
 #include <map>
-#include <memory>
 #include <string>
 #include <vector>
 
@@ -243,8 +242,9 @@ TEST_F(FeedthroughLoop, JacobiAddsOneStepOfCouplingDelay) {
 
 TEST_F(FeedthroughLoop, StepsAndSamplesWithoutAllocating) {
   {
-    const CountAllocations counter;  // the counter itself sees an allocation
-    const auto probe = std::make_unique<double>(1.0);
+    const CountAllocations counter;  // the counter itself sees an allocation: a direct call of
+    void* probe = ::operator new(sizeof(double));  // operator new, which, unlike a new-expression,
+    ::operator delete(probe);                      // no compiler may elide ([expr.new])
     ASSERT_EQ(counter.count(), 1u);
   }
   for (const auto algorithm : {CouplingAlgorithm::GaussSeidel, CouplingAlgorithm::Jacobi}) {
