@@ -1,6 +1,7 @@
 // The per-step contact path must not allocate: count global allocations around the calls.
 #include <gtest/gtest.h>
 
+#include "allocation_probe.hpp"
 #include "counting_operator_new.hpp"
 
 #include <atomic>
@@ -39,9 +40,7 @@ TEST(ContactAllocation, EvaluationsAllocateNothing) {
 // The counter itself works: otherwise the test above proves nothing.
 TEST(ContactAllocation, CounterSeesAnAllocation) {
   const long before = allocation_count.load();
-  // A direct call of operator new, which, unlike a new-expression, no compiler may elide.
-  void* probe = ::operator new(sizeof(double));
-  ::operator delete(probe);
+  dualcap::testing::allocate_once();
   EXPECT_GT(allocation_count.load() - before, 0);
 }
 

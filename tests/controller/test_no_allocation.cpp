@@ -2,6 +2,7 @@
 // every phase (this executable's replacement counts; it changes nothing else).
 #include <gtest/gtest.h>
 
+#include "allocation_probe.hpp"
 #include "counting_operator_new.hpp"
 
 #include <atomic>
@@ -37,10 +38,8 @@ TEST(CaptureController, StepDoesNotAllocate) {
   in.q[plant::index::arm1 + 1] = 0.0;
   controller.step(in);
   EXPECT_EQ(allocations.load() - before, 0);
-  // The counter works: a heap allocation is seen (a direct call of operator new, which, unlike a
-  // new-expression, no compiler may elide).
-  void* probe = ::operator new(sizeof(double));
-  ::operator delete(probe);
+  // The counter works: a heap allocation is seen.
+  dualcap::testing::allocate_once();
   EXPECT_GT(allocations.load() - before, 0);
 }
 

@@ -14,6 +14,7 @@
 #include "dualcap/master/observer/recorder.hpp"
 #include "dualcap/master/ssp/system_package.hpp"
 #include "dualcap/master/system/system_simulation.hpp"
+#include "allocation_probe.hpp"
 #include "support/allocation_counter.hpp"
 #include "support/expect_error.hpp"
 #include "support/system_files.hpp"
@@ -242,9 +243,8 @@ TEST_F(FeedthroughLoop, JacobiAddsOneStepOfCouplingDelay) {
 
 TEST_F(FeedthroughLoop, StepsAndSamplesWithoutAllocating) {
   {
-    const CountAllocations counter;  // the counter itself sees an allocation: a direct call of
-    void* probe = ::operator new(sizeof(double));  // operator new, which, unlike a new-expression,
-    ::operator delete(probe);                      // no compiler may elide ([expr.new])
+    const CountAllocations counter;  // the counter itself sees an allocation
+    dualcap::testing::allocate_once();
     ASSERT_EQ(counter.count(), 1u);
   }
   for (const auto algorithm : {CouplingAlgorithm::GaussSeidel, CouplingAlgorithm::Jacobi}) {
