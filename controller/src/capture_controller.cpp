@@ -16,6 +16,23 @@
 // 46 ms), error 0.8 % after 0.25 s, 0.5 % steady (the P servo's lag behind the configuration-
 // dependent command).
 //
+// Held arms: the rate servo stops a moving arm (hold_engage_speed), then tau = G (phidot_d -
+// phidot) + K (phi_ref - phi), phi_ref latched when the hand has stopped and advanced by h phidot_d, the joint rates that keep the hand still in the inertial
+// frame (RMRC with a zero hand command, drift included). Holding in the inertial frame, not on
+// the joint angles alone: a hold on the joint angles ties the hand to the base, which turns when
+// the other arm tracks. Stability with the torque held over h: per joint mode of inertia lambda,
+// the sampled PD x'' = -(K x + G x') / lambda is stable exactly when K h / 2 < G and
+// G h / lambda < 2 (Jury's test on its 2x2 step matrix, whose determinant is
+// 1 - G h / lambda + K h^2 / (2 lambda)); the hold spends K h / 2 of the damping. K = 800 N m/rad
+// with G = 2 N m s/rad at h = 1 ms: K h / 2 = 0.4 (stable up to h = 5 ms). Scale at the tip:
+// an arm of reach about 0.35 m gives K / 0.35^2 ~ 6500 N/m in series with the wrist's 900 N/m,
+// so the wrist takes 88 % of the deflection and the rebound is the contact law's own (0.80-0.85
+// against the target's mass, tests/controller, HeldHand). The slowest joint mode (lambda 0.092
+// kg m^2) then rings at sqrt(K / lambda) = 93 rad/s with damping ratio G / (2 sqrt(K lambda)) =
+// 0.12: a hand stopped from V_h overshoots its latched point by about V_h / 93 rad/s (2.7 mm at
+// 0.25 m/s) within 17 ms. Torques stay far from the limit: an impact's peak force, below 20 N
+// at 0.3 m/s, needs about 7 N m.
+//
 // Singularities: the damping ramps on the effective manipulability (see the header), which also
 // catches singularities of the full J* created by the base coupling while both arms' blocks are
 // regular (arm 1's elbow at about +0.09 rad at the Table 2 pose, where |det J*_11| = 1.1e-3).
@@ -93,9 +110,27 @@ int arm_ahead(const BodyState2& target, const std::array<Vec2, 2>& tips) {
 
 }  // namespace
 
+std::array<bool, 2> CaptureController::held_arms(const SequenceState& seq) const {
+  switch (seq.phase) {
+    case Phase::contact:  // Sec. 4.2 (3): both arms stop
+      return {true, true};
+    case Phase::tracking:  // Sec. 4.1: "the other arm stops its operation"
+      return {seq.tracking_arm != 0, seq.tracking_arm != 1};
+    case Phase::captured:  // the earlier reading holds both hands still once captured
+      if (params_.grasp.rule == CaptureRule::simultaneous_touch) return {true, true};
+      return {false, false};
+    case Phase::approach:
+    case Phase::grasp:
+      return {false, false};
+  }
+  return {false, false};
+}
+
 CaptureController::CaptureController(const plant::PlantParameters& plant,
                                      const ControllerParameters& params)
-    : model_(plant), params_(validated(params)), sequence_(params_.grasp) {}
+    : model_(plant), params_(validated(params)), tracking_(params_.tracking), sequence_(params_.grasp, params_.impact) {
+  if (params_.rest_at_approach_speed) tracking_.rest_speed = params_.approach_speed;
+}
 
 const ControllerOutputs& CaptureController::step(const ControllerInputs& in) {
   model_.evaluate_control(in.q, in.qdot, kin_);  // the tips and H's base rows: all it reads
@@ -122,19 +157,21 @@ const ControllerOutputs& CaptureController::step(const ControllerInputs& in, con
       if (seq.tracking_arm != 0 && seq.tracking_arm != 1) break;  // a restored state without one
       const auto arm = static_cast<std::size_t>(seq.tracking_arm);
       const PathTrackingResult track =
-          track_target_path(params_.tracking, kin.tips[arm].pose_twist.position,
+          track_target_path(tracking_, kin.tips[arm].pose_twist.position,
                             in.target.position, in.target.velocity);
       v_d[arm] = track.hand_velocity;
       out_.confluence_point = track.confluence_point;
       break;
     }
-    case Phase::grasp:     // both hands touch: close in on the target, moving with it
+    case Phase::grasp:     // both hands touch: close in on the target (docs/MODEL.md §5.4)
     case Phase::captured:  // Sec. 4.2 (5): the grasp is kept
       if (params_.grasp.rule == CaptureRule::simultaneous_touch) break;  // the earlier reading: hold
       for (std::size_t k = 0; k < 2; ++k) {
         const Vec2 inwards = in.target.position - tips[k];
         const double distance = inwards.norm();
-        v_d[k] = in.target.velocity;
+        v_d[k] = params_.grasp.frame == GraspFrame::robot
+                     ? Vec2(base.velocity + cross(base.angular_velocity, Vec2(tips[k] - base.position)))
+                     : in.target.velocity;
         if (distance > 0.0) v_d[k] += (params_.grasp.squeeze_speed / distance) * inwards;
       }
       break;
@@ -169,12 +206,40 @@ const ControllerOutputs& CaptureController::step(const ControllerInputs& in, con
   const double fallback = params_.singularity_damping * params_.singularity_damping;
   out_.joint_rate_command = resolve_joint_rates(g.jstar, lu, xdot_d - g.drift, lambda_sq, fallback);
 
-  // Joint-rate servo with per-joint saturation.
+  // Joint-rate servo, plus the hold's stiffness on the held arms, with per-joint saturation.
   const auto phidot = in.qdot.tail<plant::kArmDof>();
+  plant::JointVector torque = params_.joint_rate_gain * (out_.joint_rate_command - phidot);
+  const std::array<bool, 2> held = held_arms(seq);
+  if (params_.hold_stiffness > 0.0) {
+    const auto phi = in.q.tail<plant::kArmDof>();
+    for (int k = 0; k < 2; ++k) {
+      const auto a = static_cast<std::size_t>(k);
+      const int at = plant::kLinksPerArm * k;
+      auto reference = hold_.reference.segment<plant::kLinksPerArm>(at);
+      const bool was_engaged = hold_.held[a] && hold_.engaged[a];
+      if (!held[a]) {
+        hold_.engaged[a] = false;
+        continue;
+      }
+      if (was_engaged) {  // advance by the last point's rates
+        reference += (in.time - hold_.time) * hold_.rate_command.segment<plant::kLinksPerArm>(at);
+      } else if (params_.hold_engage_speed == 0.0 ||
+                 kin.tips[a].pose_twist.velocity.norm() <= params_.hold_engage_speed) {
+        reference = phi.segment<plant::kLinksPerArm>(at);  // the arm has stopped: hold it here
+        hold_.engaged[a] = true;
+      } else {
+        hold_.engaged[a] = false;  // still stopping under the rate servo
+        continue;
+      }
+      torque.segment<plant::kLinksPerArm>(at) +=
+          params_.hold_stiffness * (reference - phi.segment<plant::kLinksPerArm>(at));
+    }
+  }
+  hold_.held = held;
+  hold_.rate_command = out_.joint_rate_command;
+  hold_.time = in.time;
   const double limit = params_.max_joint_torque;
-  out_.joint_torque = (params_.joint_rate_gain * (out_.joint_rate_command - phidot))
-                          .cwiseMax(-limit)
-                          .cwiseMin(limit);
+  out_.joint_torque = torque.cwiseMax(-limit).cwiseMin(limit);
   return out_;
 }
 

@@ -12,9 +12,12 @@ void ControllerParameters::validate() const {
     throw e.prefixed("tracking.");
   }
   grasp.validate();
+  impact.validate();
   using namespace detail;
   require_non_negative("", "approach_speed", approach_speed);
   require_positive("", "joint_rate_gain", joint_rate_gain);
+  require_non_negative("", "hold_stiffness", hold_stiffness);
+  require_non_negative("", "hold_engage_speed", hold_engage_speed);
   require_positive("", "max_joint_torque", max_joint_torque);
   require_non_negative("", "singularity_damping", singularity_damping);
   require_non_negative("", "manipulability_threshold", manipulability_threshold);

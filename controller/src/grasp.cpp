@@ -11,6 +11,9 @@ void GraspParameters::validate() const {
   if (rule != CaptureRule::simultaneous_touch && rule != CaptureRule::held_grasp) {
     reject("grasp.", "rule", "0 (simultaneous touch) or 1 (held grasp)", static_cast<double>(rule));
   }
+  if (frame != GraspFrame::target && frame != GraspFrame::robot) {
+    reject("grasp.", "frame", "0 (the target) or 1 (the robot)", static_cast<double>(frame));
+  }
   require_non_negative("grasp.", "hold_time", hold_time);
   require_non_negative("grasp.", "squeeze_speed", squeeze_speed);
   require_positive("grasp.", "max_relative_speed", max_relative_speed);

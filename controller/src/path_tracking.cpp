@@ -10,6 +10,18 @@
 // Cramer's rule; its determinant is cross(u_t, u_h) = sin theta_h, so the lines are parallel
 // exactly when theta_h is 0 or pi. Then |Q - x_p| = |alpha| and |Q - p_h| = |beta|.
 //
+// Sense of theta_h: the paper rotates the target's direction by +theta_h for either arm, which
+// is not mirror-symmetric while the robot is. The mirror image of R(+theta_h) u_t is
+// R(-theta_h) u_t', so a mirror-symmetric law must choose between the two hand paths by a rule
+// that does not name an arm. first_confluence takes the one whose confluence point the target
+// reaches first (the smallest alpha > 0; if neither lies ahead, the nearest behind): with the
+// target coming towards the hand after the other hand's impact, that is the path on which the
+// hand meets it head-on, its velocity closing the distance between the hands ("when theta_h is
+// smaller than 90 deg, the hand velocity is applied in a direction that reduces the distance
+// between the hands", Sec. 6.2); with the target passing beside the hand, the one that crosses
+// its path ahead of it. The two paths coincide at theta_h = 90 deg, and both give Q = p_h when
+// the hand is on the target's path, so the choice is continuous there.
+//
 // Sign of the hand velocity (Eq. 22 says only "by the positional relationship"): the hand moves
 // along l_h towards Q, i.e. v_h^d = sgn(beta) ||v_h^d|| u_h. The printed Eq. (22) always takes
 // the + sign of Eq. (21); moving towards Q is the only choice under which Eq. (18) can hold.
@@ -39,6 +51,9 @@ void PathTrackingParameters::validate() const {
   require_non_negative("", "rest_speed", rest_speed);
   require_positive("", "rest_velocity", rest_velocity);
   require_positive("", "max_hand_speed", max_hand_speed);
+  if (sense != TrackingSense::same_rotation && sense != TrackingSense::first_confluence) {
+    reject("", "sense", "0 (same rotation) or 1 (first confluence point)", static_cast<double>(sense));
+  }
 }
 
 PathTrackingResult track_target_path(const PathTrackingParameters& params, const Vec2& hand,
@@ -69,18 +84,32 @@ PathTrackingResult track_target_path(const PathTrackingParameters& params, const
   const Vec2 u_t = target_velocity / target_speed;  // Eq. (10): direction of l_t
   const double c = std::cos(params.tracking_angle);
   const double s = std::sin(params.tracking_angle);
-  const Vec2 u_h(c * u_t.x() - s * u_t.y(), s * u_t.x() + c * u_t.y());  // Eq. (14)
-
-  const double det = cross(u_t, u_h);
-  if (std::abs(det) < kParallelSine) {
+  if (std::abs(s) < kParallelSine) {  // the determinant of Eq. (17) is sin theta_h
     result.kind = TrackingCase::parallel;
     return result;
   }
-
-  // Eq. (17) by Cramer's rule.
+  // Eq. (14) for the sense sigma = +-1, and Eq. (17) by Cramer's rule for it.
   const Vec2 d = hand - x_p;
-  const double alpha = cross(d, u_h) / det;  // Q = x_p + alpha u_t
-  const double beta = cross(d, u_t) / det;   // Q = p_h + beta u_h
+  struct Line {
+    Vec2 u_h;
+    double alpha, beta;  // Q = x_p + alpha u_t = p_h + beta u_h
+  };
+  const auto line = [&](double sigma) {
+    const Vec2 u_h(c * u_t.x() - sigma * s * u_t.y(), sigma * s * u_t.x() + c * u_t.y());
+    const double det = cross(u_t, u_h);
+    return Line{u_h, cross(d, u_h) / det, cross(d, u_t) / det};
+  };
+  Line chosen = line(1.0);
+  if (params.sense == TrackingSense::first_confluence) {
+    const Line other = line(-1.0);
+    const bool ahead = chosen.alpha > 0.0, other_ahead = other.alpha > 0.0;
+    const bool take_other = ahead && other_ahead ? other.alpha < chosen.alpha
+                                                 : (other_ahead || (!ahead && other.alpha > chosen.alpha));
+    if (take_other) chosen = other;
+  }
+  const Vec2& u_h = chosen.u_h;
+  const double alpha = chosen.alpha;
+  const double beta = chosen.beta;
   result.kind = TrackingCase::confluence;
   result.confluence_point = x_p + alpha * u_t;
 

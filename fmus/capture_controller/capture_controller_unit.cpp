@@ -53,6 +53,14 @@ CaptureControllerUnit::CaptureControllerUnit()
   parameter("control.joint_rate_gain", joint_rate_gain_, d.joint_rate_gain, "N.m.s/rad",
             "Joint-rate servo gain: tau = gain (phidot_d - phidot)")
       .check(Check::positive).library_field("joint_rate_gain");
+  parameter("control.hold_stiffness", hold_stiffness_, d.hold_stiffness, "N.m/rad",
+            "Joint stiffness of a held arm about its reference, which keeps the hand still in the "
+            "inertial frame (0: the rate servo alone; stable for hold_stiffness * step / 2 < joint_rate_gain)")
+      .check(Check::non_negative).library_field("hold_stiffness");
+  parameter("control.hold_engage_speed", hold_engage_speed_, d.hold_engage_speed, "m/s",
+            "A held arm's stiffness engages once its hand is slower than this; until then the rate "
+            "servo stops it (0: at once)")
+      .check(Check::non_negative).library_field("hold_engage_speed");
   parameter("control.max_joint_torque", max_joint_torque_, d.max_joint_torque, "N.m",
             "Joint torque saturation")
       .check(Check::positive).library_field("max_joint_torque");
@@ -65,6 +73,13 @@ CaptureControllerUnit::CaptureControllerUnit()
   parameter("control.rest_speed", rest_speed_, d.tracking.rest_speed, "m/s",
             "Hand speed towards x_p when the target is at rest")
       .check(Check::non_negative).library_field("tracking.rest_speed");
+  parameter("control.rest_at_approach_speed", rest_at_approach_speed_, d.rest_at_approach_speed,
+            "A target at rest is approached at V_h (control.approach_speed) instead of control.rest_speed")
+      .library_field("rest_at_approach_speed");
+  parameter("control.tracking_sense", tracking_sense_, static_cast<int>(d.tracking.sense),
+            "0: theta_h turns the target's direction the same way for both arms (the earlier reading); "
+            "1: of the two paths at theta_h, the one whose confluence point the target reaches first")
+      .min(0).max(1).library_field("tracking.sense");
   parameter("control.rest_velocity", rest_velocity_, d.tracking.rest_velocity, "m/s",
             "Target speed below which the target counts as at rest")
       .check(Check::positive).library_field("tracking.rest_velocity");
@@ -75,6 +90,15 @@ CaptureControllerUnit::CaptureControllerUnit()
   parameter("capture.rule", capture_rule_, static_cast<int>(d.grasp.rule),
             "0: both hands in contact in one step (the earlier reading); 1: a held grasp")
       .min(0).max(1).library_field("grasp.rule");
+  parameter("capture.grasp_frame", grasp_frame_, static_cast<int>(d.grasp.frame),
+            "Both hands touching: they close in relative to 0 the target (the earlier reading), 1 the robot")
+      .min(0).max(1).library_field("grasp.frame");
+  parameter("capture.longest_impact", longest_impact_, d.impact.longest_impact, "s",
+            "An impact lasting this long is over even if the overlap remains (0: while the overlap lasts)")
+      .check(Check::non_negative).library_field("impact.longest_impact");
+  parameter("capture.release_time", release_time_, d.impact.release_time, "s",
+            "A contact that reopens within this time of its end is the same impact (0: every rising edge)")
+      .check(Check::non_negative).library_field("impact.release_time");
   parameter("capture.hold_time", hold_time_, d.grasp.hold_time, "s",
             "Both contacts held without a break at least this long (longer than one impact)")
       .check(Check::non_negative).library_field("grasp.hold_time");
@@ -186,6 +210,13 @@ controller::ControllerParameters CaptureControllerUnit::controller_parameters() 
   p.tracking.rest_speed = rest_speed_;
   p.tracking.rest_velocity = rest_velocity_;
   p.tracking.max_hand_speed = max_hand_speed_;
+  p.tracking.sense = static_cast<controller::TrackingSense>(tracking_sense_);
+  p.rest_at_approach_speed = rest_at_approach_speed_;
+  p.hold_stiffness = hold_stiffness_;
+  p.hold_engage_speed = hold_engage_speed_;
+  p.grasp.frame = static_cast<controller::GraspFrame>(grasp_frame_);
+  p.impact.longest_impact = longest_impact_;
+  p.impact.release_time = release_time_;
   p.approach_speed = approach_speed_;
   p.joint_rate_gain = joint_rate_gain_;
   p.max_joint_torque = max_joint_torque_;
@@ -247,8 +278,10 @@ void CaptureControllerUnit::exit_initialization() {
   build();
   sample_inputs(experiment_start_);
   const controller::SequenceState before = controller_->sequence_state();
+  const controller::HoldState hold_before = controller_->hold_state();
   publish(controller_->step(in_));
   controller_->set_sequence_state(before);
+  controller_->set_hold_state(hold_before);
 }
 
 fmu::StepOutcome CaptureControllerUnit::do_step(double time, double step) {
@@ -285,6 +318,22 @@ void CaptureControllerUnit::capture_internal_state() {
   internal_.grasp_confirmed = s.grasp.confirmed ? 1 : 0;
   internal_.grasp_since = s.grasp.since;
   internal_.failed_grasps = s.failed_grasps;
+  for (std::size_t k = 0; k < 2; ++k) {
+    internal_.touching[k] = s.touch[k].touching ? 1 : 0;
+    internal_.impact_over[k] = s.touch[k].impact_over ? 1 : 0;
+    internal_.touch_since[k] = s.touch[k].since;
+    internal_.open_since[k] = s.touch[k].open_since;
+  }
+  const controller::HoldState& h = controller_->hold_state();
+  for (std::size_t k = 0; k < 2; ++k) {
+    internal_.held[k] = h.held[k] ? 1 : 0;
+    internal_.engaged[k] = h.engaged[k] ? 1 : 0;
+  }
+  for (int i = 0; i < 6; ++i) {
+    internal_.hold_reference[static_cast<std::size_t>(i)] = h.reference[i];
+    internal_.hold_rate_command[static_cast<std::size_t>(i)] = h.rate_command[i];
+  }
+  internal_.hold_time = h.time;
 }
 
 void CaptureControllerUnit::restore_internal_state() {
@@ -303,7 +352,22 @@ void CaptureControllerUnit::restore_internal_state() {
   }
   s.grasp = {internal_.grasp_holding != 0, internal_.grasp_since, internal_.grasp_confirmed != 0};
   s.failed_grasps = static_cast<int>(internal_.failed_grasps);
+  for (std::size_t k = 0; k < 2; ++k) {
+    s.touch[k] = {internal_.touching[k] != 0, internal_.impact_over[k] != 0, internal_.touch_since[k],
+                  internal_.open_since[k]};
+  }
   controller_->set_sequence_state(s);
+  controller::HoldState h;
+  for (std::size_t k = 0; k < 2; ++k) {
+    h.held[k] = internal_.held[k] != 0;
+    h.engaged[k] = internal_.engaged[k] != 0;
+  }
+  for (int i = 0; i < 6; ++i) {
+    h.reference[i] = internal_.hold_reference[static_cast<std::size_t>(i)];
+    h.rate_command[i] = internal_.hold_rate_command[static_cast<std::size_t>(i)];
+  }
+  h.time = internal_.hold_time;
+  controller_->set_hold_state(h);
 }
 
 }  // namespace dualcap::fmus

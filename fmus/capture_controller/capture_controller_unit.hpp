@@ -33,6 +33,11 @@ class CaptureControllerUnit final : public RobotUnit {
     std::array<std::int64_t, 2> was_in_contact{}, impacts{};
     std::int64_t grasp_holding = 0, grasp_confirmed = 0, failed_grasps = 0;
     double grasp_since = 0.0;
+    std::array<std::int64_t, 2> touching{}, impact_over{};
+    std::array<double, 2> touch_since{}, open_since{};
+    std::array<std::int64_t, 2> held{}, engaged{};  // controller::HoldState
+    std::array<double, 6> hold_reference{}, hold_rate_command{};
+    double hold_time = 0.0;
   };
 
   controller::ControllerParameters controller_parameters() const;
@@ -45,9 +50,12 @@ class CaptureControllerUnit final : public RobotUnit {
   double tracking_angle_deg_ = 0, speed_ratio_ = 0, contact_angle_deg_ = 0, approach_speed_ = 0;
   double confluence_offset_ = 0, joint_rate_gain_ = 0, max_joint_torque_ = 0;
   double singularity_damping_ = 0, manipulability_threshold_ = 0;
-  double rest_speed_ = 0, rest_velocity_ = 0, max_hand_speed_ = 0;
-  int capture_rule_ = 0;
+  double rest_speed_ = 0, rest_velocity_ = 0, max_hand_speed_ = 0, hold_stiffness_ = 0, hold_engage_speed_ = 0;
+  int tracking_sense_ = 0;
+  bool rest_at_approach_speed_ = false;
+  int capture_rule_ = 0, grasp_frame_ = 0;
   double hold_time_ = 0, squeeze_speed_ = 0, max_relative_speed_ = 0, max_relative_spin_ = 0;
+  double longest_impact_ = 0, release_time_ = 0;
   // Inputs
   std::array<double, 6> base_{};  // x, y, theta, vx, vy, omega
   std::array<std::array<double, plant::kLinksPerArm>, plant::kArms> q_{}, qd_{};

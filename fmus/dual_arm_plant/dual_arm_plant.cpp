@@ -130,8 +130,9 @@ void DualArmPlant::declare_initial_conditions() {
            "Initial rate of " + joint + " (0 unless init.approach_speed = 0)");
     }
   }
-  init("init.target.dx", c.target_offset.x(), 0.0, "m",
-       "Initial target x offset from the midpoint between the tip-sphere centres (Table 2: 0)");
+  init("init.target.dx", c.target_offset.x(), plant::kReadingTargetOffsetX, "m",
+       "Initial target x offset from the midpoint between the tip-sphere centres (Table 2: 0; the default "
+       "reading: 10 mm towards hand 2, one hand first, docs/MODEL.md §2)");
   init("init.target.dy", c.target_offset.y(), 0.0, "m",
        "Initial target y offset from the midpoint between the tip-sphere centres (Table 2: 0)");
   init("init.target.theta", c.target_angle, 0.0, "rad", "Initial target angle");

@@ -18,12 +18,15 @@ struct Flags {
 
 constexpr double kStep = 1e-3;
 const GraspParameters kSimultaneous{.rule = CaptureRule::simultaneous_touch};
+// Every rising flag an impact that lasts while the overlap does: the alternation on raw flags.
+const ImpactParameters kRawFlags{.longest_impact = 0.0, .release_time = 0.0};
 
 // A sequence driven at 1 ms communication points; the tests of the alternation use the earlier
-// capture rule, under which a step with both contacts is the capture.
+// capture rule, under which a step with both contacts is the capture, on the raw flags.
 class Sequence {
  public:
-  explicit Sequence(const GraspParameters& grasp = kSimultaneous) : seq_(grasp) {}
+  explicit Sequence(const GraspParameters& grasp = kSimultaneous, const ImpactParameters& impact = kRawFlags)
+      : seq_(grasp, impact) {}
   const SequenceState& update(bool a, bool b, RelativeMotion relative = {}, int arm_ahead = 0) {
     const SequenceInputs in{static_cast<double>(n_++) * kStep, {a, b}, relative, arm_ahead};
     return seq_.update(in);
@@ -157,13 +160,13 @@ TEST(CaptureSequence, IsCopyableAndItsStateRoundTrips) {
 
   Sequence copy = original;  // value semantics
   Sequence restored;
+  for (std::size_t i = 0; i < script.size(); ++i) restored.update(false, false);  // the same clock
   restored.set_state(saved);
   EXPECT_EQ(restored.state(), saved);
 
   for (const Flags& f : rest) {
     const SequenceState a = original.update(f.arm1, f.arm2);
     EXPECT_EQ(copy.update(f.arm1, f.arm2), a);
-    // The restored sequence has its own clock: the earlier rule does not read it.
     EXPECT_EQ(restored.update(f.arm1, f.arm2), a);
   }
   EXPECT_EQ(original.state().phase, Phase::captured);
@@ -236,6 +239,64 @@ TEST(CaptureSequenceGrasp, TheEarlierRuleCapturesAtTheFirstStepWithBothContacts)
   Sequence held(kGrasp), simultaneous(kSimultaneous);
   EXPECT_EQ(held.update(true, true, kSliding).phase, Phase::grasp);
   EXPECT_EQ(simultaneous.update(true, true, kSliding).phase, Phase::captured);
+}
+
+// ---- Impacts under the default ImpactParameters (docs/MODEL.md §4, "Impacts").
+
+TEST(CaptureSequenceImpacts, AChatteringFlagIsOneImpact) {
+  Sequence seq(kSimultaneous, ImpactParameters{});
+  // A target resting at the touching distance: the flag toggles every communication point.
+  for (int i = 0; i < 100; ++i) seq.update(i % 2 == 0, false);
+  EXPECT_EQ(seq.state().impacts, (std::array<int, 2>{1, 0}));
+  // The same flags on the raw rule count every rising edge: the debounce is what counts once.
+  Sequence raw;
+  for (int i = 0; i < 100; ++i) raw.update(i % 2 == 0, false);
+  EXPECT_EQ(raw.state().impacts, (std::array<int, 2>{50, 0}));
+}
+
+TEST(CaptureSequenceImpacts, AContactThatReopensAfterTheReleaseTimeIsANewImpact) {
+  Sequence seq(kSimultaneous, ImpactParameters{});
+  for (int i = 0; i < 50; ++i) seq.update(true, false);
+  for (int i = 0; i < 20; ++i) seq.update(false, false);  // 20 ms apart > release_time (10 ms)
+  EXPECT_EQ(seq.state().phase, Phase::tracking);
+  EXPECT_EQ(seq.state().tracking_arm, 1);
+  for (int i = 0; i < 50; ++i) seq.update(true, false);
+  EXPECT_EQ(seq.state().impacts, (std::array<int, 2>{2, 0}));
+}
+
+TEST(CaptureSequenceImpacts, TheTrackingArmStartsAfterTheReleaseTime) {
+  Sequence seq(kSimultaneous, ImpactParameters{});
+  for (int i = 0; i < 50; ++i) seq.update(false, true);
+  for (int i = 0; i < 10; ++i) EXPECT_EQ(seq.update(false, false).phase, Phase::contact) << i;
+  EXPECT_EQ(seq.update(false, false).phase, Phase::tracking);
+  EXPECT_EQ(seq.state().tracking_arm, 0);
+}
+
+TEST(CaptureSequenceImpacts, AnImpactEndsWhileTheTargetRestsOnTheHand) {
+  // The overlap never opens: after the longest single impact the target rests on hand 1, the
+  // impact is over and the other arm tracks; the resting touch is not a new impact.
+  Sequence seq(kSimultaneous, ImpactParameters{});
+  for (int i = 0; i < 250; ++i) EXPECT_EQ(seq.update(true, false).phase, Phase::contact) << i;
+  const SequenceState& s = seq.update(true, false);
+  EXPECT_EQ(s.phase, Phase::tracking);
+  EXPECT_EQ(s.tracking_arm, 1);
+  EXPECT_TRUE(s.touch[0].impact_over);
+  for (int i = 0; i < 500; ++i) EXPECT_EQ(seq.update(true, false).phase, Phase::tracking);
+  EXPECT_EQ(seq.state().impacts, (std::array<int, 2>{1, 0}));
+  // The raw rule stays in contact as long as the overlap does: the sequence froze.
+  Sequence raw;
+  for (int i = 0; i < 751; ++i) raw.update(true, false);
+  EXPECT_EQ(raw.state().phase, Phase::contact);
+}
+
+TEST(CaptureSequenceImpacts, ParametersAreCheckedNamingTheField) {
+  try {
+    ImpactParameters{.longest_impact = -1.0}.validate();
+    FAIL() << "a negative longest impact was accepted";
+  } catch (const FieldError& e) {
+    EXPECT_EQ(e.field(), "impact.longest_impact");
+  }
+  EXPECT_THROW(ImpactParameters{.release_time = std::nan("")}.validate(), FieldError);
 }
 
 TEST(GraspConfirmation, RelativeMotionIsTheTargetInTheBaseFrame) {

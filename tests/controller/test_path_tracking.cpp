@@ -51,6 +51,7 @@ TEST(PathTracking, VectorFormEqualsSlopeFormOnRandomCases) {
     if (std::abs(1.0 - a_t * std::tan(theta_h)) < 1e-2) continue;
 
     PathTrackingParameters p = uncapped(theta_h, gain(rng));
+    p.sense = TrackingSense::same_rotation;  // the slope form rotates by +theta_h (Eq. 14)
     p.contact_angle = contact(rng);
     p.target_radius = 0.1;
     const PathTrackingResult v = track_target_path(p, hand, target, v_t);
@@ -87,7 +88,8 @@ TEST(PathTracking, HandPathMakesTrackingAngleWithPredictedPath) {
   for (double deg = 45.0; deg <= 90.0; deg += 5.0) {
     for (const Vec2& v_t : target_velocities) {
       for (const Vec2& hand : hands) {
-        const PathTrackingParameters p = uncapped(deg * kDeg, 7.0);
+        PathTrackingParameters p = uncapped(deg * kDeg, 7.0);
+        p.sense = TrackingSense::same_rotation;
         const PathTrackingResult r = track_target_path(p, hand, target, v_t);
         ASSERT_EQ(r.kind, TrackingCase::confluence);
         const Vec2& q = r.confluence_point;
@@ -105,6 +107,77 @@ TEST(PathTracking, HandPathMakesTrackingAngleWithPredictedPath) {
     }
   }
   EXPECT_GT(checked, 150);
+}
+
+// ---- The sense of theta_h (docs/MODEL.md §4): the first confluence point.
+
+Vec2 mirrored(const Vec2& v) { return {-v.x(), v.y()}; }
+
+TEST(PathTrackingSense, TheLawIsMirrorSymmetric) {
+  std::mt19937 rng(20261223);
+  std::uniform_real_distribution<double> pos(-0.5, 0.5);
+  std::uniform_real_distribution<double> vel(-0.3, 0.3);
+  std::uniform_real_distribution<double> theta(10.0 * kDeg, 170.0 * kDeg);
+  int asymmetric_before = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const Vec2 hand(pos(rng), pos(rng)), target(pos(rng), pos(rng)), v_t(vel(rng), vel(rng));
+    PathTrackingParameters p = uncapped(theta(rng), 7.0);
+    const PathTrackingResult a = track_target_path(p, hand, target, v_t);
+    const PathTrackingResult b = track_target_path(p, mirrored(hand), mirrored(target), mirrored(v_t));
+    const double tol = 1e-9 * (1.0 + a.hand_speed);
+    ASSERT_LT((mirrored(a.hand_velocity) - b.hand_velocity).norm(), tol) << "case " << i;
+    ASSERT_LT((mirrored(a.confluence_point) - b.confluence_point).norm(), 1e-9 * (1.0 + a.confluence_point.norm()));
+    p.sense = TrackingSense::same_rotation;
+    const PathTrackingResult c = track_target_path(p, hand, target, v_t);
+    const PathTrackingResult d = track_target_path(p, mirrored(hand), mirrored(target), mirrored(v_t));
+    asymmetric_before += (mirrored(c.hand_velocity) - d.hand_velocity).norm() > tol;
+  }
+  EXPECT_GT(asymmetric_before, 500) << "the earlier sense is not mirror-symmetric";
+}
+
+TEST(PathTrackingSense, TheHandTakesTheConfluencePointTheTargetReachesFirst) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> pos(-0.5, 0.5);
+  std::uniform_real_distribution<double> vel(-0.3, 0.3);
+  std::uniform_real_distribution<double> theta(10.0 * kDeg, 89.0 * kDeg);
+  for (int i = 0; i < 2000; ++i) {
+    const Vec2 hand(pos(rng), pos(rng)), target(pos(rng), pos(rng)), v_t(vel(rng), vel(rng));
+    const double theta_h = theta(rng);
+    const PathTrackingParameters p = uncapped(theta_h, 7.0);
+    const PathTrackingResult r = track_target_path(p, hand, target, v_t);
+    // Both candidate confluence points, from the two hand paths at +-theta_h.
+    const Vec2 u_t = v_t.normalized();
+    std::vector<double> alphas;
+    for (const double sigma : {1.0, -1.0}) {
+      const double c = std::cos(theta_h), s = sigma * std::sin(theta_h);
+      const Vec2 u_h(c * u_t.x() - s * u_t.y(), s * u_t.x() + c * u_t.y());
+      const Vec2 d = hand - r.aim_point;
+      alphas.push_back(cross(d, u_h) / cross(u_t, u_h));
+    }
+    const double chosen = (r.confluence_point - r.aim_point).dot(u_t);
+    const double first = alphas[0] > 0.0 && alphas[1] > 0.0 ? std::min(alphas[0], alphas[1])
+                         : alphas[0] > 0.0                  ? alphas[0]
+                         : alphas[1] > 0.0                  ? alphas[1]
+                                                            : std::max(alphas[0], alphas[1]);
+    ASSERT_NEAR(chosen, first, 1e-9) << "case " << i;
+  }
+}
+
+TEST(PathTrackingSense, AHandAheadOfTheTargetMeetsItHeadOnAndClosesIn) {
+  // After hand 1's impact the target comes towards hand 2 along the hands' line: whether hand 2
+  // is a little above or below that line, it moves against the target, closing the distance
+  // between the hands (Sec. 6.2); the earlier sense does so on one side only.
+  const Vec2 target(0.0, 0.3365), v_t(0.05, 0.0);
+  int earlier_closing = 0;
+  for (const double dy : {0.01, -0.01}) {
+    const Vec2 hand(0.25, 0.3365 + dy);
+    PathTrackingParameters p = uncapped(65.0 * kDeg, 7.0);
+    const PathTrackingResult r = track_target_path(p, hand, target, v_t);
+    EXPECT_LT(r.hand_velocity.x(), 0.0) << dy;
+    p.sense = TrackingSense::same_rotation;
+    earlier_closing += track_target_path(p, hand, target, v_t).hand_velocity.x() < 0.0;
+  }
+  EXPECT_EQ(earlier_closing, 1);
 }
 
 TEST(PathTracking, NinetyDegreesOnAHorizontalPathCommandsAVerticalHandPath) {
@@ -232,6 +305,7 @@ TEST(PathTracking, ParallelPathsGiveZeroVelocity) {
 
 TEST(PathTracking, SpeedIsCappedAsTheContactPointReachesQ) {
   PathTrackingParameters p;
+  p.sense = TrackingSense::same_rotation;  // the hand placed on the R(+theta_h) line
   p.tracking_angle = 65.0 * kDeg;
   p.speed_ratio = 7.0;
   p.max_hand_speed = 0.8;

@@ -25,6 +25,7 @@ std::string joint(int arm, const char* what, int j) {
 ControllerInputs inputs(int k) {
   static const plant::PlantState start = plant::paper_initial_state(plant::PlantParameters::paper(), 3.0, 0.0);
   ControllerInputs in;
+  in.time = k * kStep;  // the hold's reference advances with time
   in.q = start.robot_q();
   for (int i = 0; i < plant::kArmDof; ++i) {
     in.q[3 + i] += 0.001 * k * (i % 2 == 0 ? 1 : -1) * 0.01;
@@ -126,14 +127,18 @@ TEST(ControllerFmu, ParametersInDegreesReachTheLibraryInRadians) {
     expect_library_result(s, lib.step(in));
     if (s.integer("phase") == 2) {
       // While tracking, the hand moves along its path l_h, at theta_h from the target's path
-      // direction (Eqs. 10, 14, 22).
+      // direction, on either side of it (Eqs. 10, 14, 22; docs/MODEL.md §4, the sense of theta_h).
       const int arm = s.integer("tracking_arm");
       ASSERT_TRUE(arm == 1 || arm == 2);
       const std::string hand = "hand" + std::to_string(arm);
       const double vx = s.real(hand + ".vx_cmd"), vy = s.real(hand + ".vy_cmd");
-      const double th = 80.0 * std::numbers::pi / 180.0 + std::atan2(in.target.velocity.y(), in.target.velocity.x());
-      ASSERT_GT(std::hypot(vx, vy), 0.0);
-      EXPECT_NEAR((vx * std::sin(th) - vy * std::cos(th)) / std::hypot(vx, vy), 0.0, 1e-12);
+      const double heading = std::atan2(in.target.velocity.y(), in.target.velocity.x());
+      const double ux = std::cos(heading), uy = std::sin(heading);
+      const double speed = std::hypot(vx, vy);
+      ASSERT_GT(speed, 0.0);
+      const double theta = 80.0 * std::numbers::pi / 180.0;
+      EXPECT_NEAR(std::abs(vx * uy - vy * ux) / speed, std::sin(theta), 1e-12);
+      EXPECT_NEAR(std::abs(vx * ux + vy * uy) / speed, std::cos(theta), 1e-12);
       tracked = true;
     }
   }
@@ -160,15 +165,19 @@ TEST(ControllerFmu, ApproachCommandsAndServoLaw) {
   }
   EXPECT_GT(s.real("manipulability1"), 1e-3);
   // Both hands in contact: the grasp (phase 4); each hand closes in towards the target centre
-  // at capture.squeeze_speed (0.02 m/s) on top of the target's velocity.
+  // at capture.squeeze_speed (0.02 m/s) on top of the velocity the base carries at its tip.
   s.set_bool("contact1", true);
   s.set_bool("contact2", true);
   ASSERT_EQ(s.step(kStep, kStep), fmi2OK);
   EXPECT_FALSE(s.boolean("captured"));
   EXPECT_EQ(s.integer("phase"), 4);
+  plant::RobotKinematics kin;
+  plant::RobotModel(plant::PlantParameters::paper()).evaluate_control(in.q, in.qdot, kin);
   for (int k = 1; k <= 2; ++k) {
     const std::string hand = "hand" + std::to_string(k);
-    const double rx = s.real(hand + ".vx_cmd") - s.real("target.vx"), ry = s.real(hand + ".vy_cmd") - s.real("target.vy");
+    const Vec2 tip = kin.tips[static_cast<std::size_t>(k - 1)].pose_twist.position;
+    const Vec2 carried = in.qdot.head<2>() + in.qdot[2] * Vec2(-(tip.y() - in.q[1]), tip.x() - in.q[0]);
+    const double rx = s.real(hand + ".vx_cmd") - carried.x(), ry = s.real(hand + ".vy_cmd") - carried.y();
     EXPECT_NEAR(std::hypot(rx, ry), 0.02, 1e-12) << hand;
     // Towards the target centre: hand 1 is left of it, hand 2 right.
     EXPECT_EQ(rx > 0.0, k == 1) << hand;

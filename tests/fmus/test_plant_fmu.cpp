@@ -54,6 +54,7 @@ TEST(PlantFmu, MatchesTheLibraryWithConstantTorques) {
   ASSERT_EQ(s.setup(), fmi2OK);
   ASSERT_EQ(s.enter_init(), fmi2OK);
   set_torques(s);
+  ASSERT_EQ(s.set("init.target.dx", 0.0), fmi2OK);  // Table 2's midpoint, as paper_initial_state
   ASSERT_EQ(s.exit_init(), fmi2OK);
 
   const PlantParameters params = PlantParameters::paper();

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "dualcap/plant/state.hpp"
 #include "importer.hpp"
 
 namespace dualcap::test {
@@ -82,8 +83,9 @@ TEST(CoupledUnits, GaussSeidelThroughTheFirstImpactsConservesMomentum) {
             << " N, max |dp| " << max_dp << " kg m/s, max |dL| " << max_dl << " kg m^2/s, impacts "
             << controller.integer("impacts1") << "/" << controller.integer("impacts2") << ", phase "
             << controller.integer("phase") << "\n";
-  // docs/MODEL.md §2: first contact at 0.181 s for V_h = 0.25 m/s (sampled: within a few steps).
-  EXPECT_NEAR(first_contact, 0.181, 0.01);
+  // docs/MODEL.md §2: hand 2's gap less the default start's offset, closed at V_h = 0.25 m/s
+  // (sampled: within a few steps).
+  EXPECT_NEAR(first_contact, (0.0452 - plant::kReadingTargetOffsetX) / 0.25, 0.01);
   EXPECT_GT(max_force, 1.0);
   // Equal and opposite forces held over the same step: linear momentum is conserved to the
   // integrator's accuracy; the held moments drift the angular momentum by O(h v F) only.

@@ -38,7 +38,7 @@ TEST(DirectCase3, ImpactsOnBothArmsReduceTheSpin) {
 }
 
 TEST(DirectCase3, FirstContactComesWhenTheGapIsClosedAtVh) {
-  // docs/MODEL.md §2: 0.0452 m gap per hand closed at 0.25 m/s -> first contact at about 0.181 s.
+  // docs/MODEL.md §2: hand 2's gap of 0.0452 m less the start's offset, closed at 0.25 m/s.
   const direct::Scenario scenario = direct::Scenario::paper(65.0, 7.0, 0.25);
   RunOptions options;
   options.rules.end_time = 0.5;
@@ -48,7 +48,7 @@ TEST(DirectCase3, FirstContactComesWhenTheGapIsClosedAtVh) {
       first_contact = p.signals.outcome.time;
     }
   });
-  EXPECT_NEAR(first_contact, 0.181, 0.01);
+  EXPECT_NEAR(first_contact, (0.0452 - plant::kReadingTargetOffsetX) / 0.25, 0.01);
 }
 
 TEST(DirectCase3, ContactForcesAreInternalSoTotalMomentumIsConserved) {

@@ -116,6 +116,7 @@ TEST(Trajectory, TheLastPointIsWrittenEvenOffTheOutputGrid) {
   ScratchDir dir("trajectory");
   RunSpec spec = RunSpec::paper_case(*scenario::paper_case(3));
   spec.scenario.control.grasp.rule = controller::CaptureRule::simultaneous_touch;  // stops at 0.183 s
+  spec.scenario.initial.target_offset = Vec2::Zero();  // Table 2's midpoint: both hands touch at once
   TrajectoryCsv csv(dir / "t.csv", 0.05);
   DirectEngine engine;
   const auto summary = engine.run(spec, &csv);

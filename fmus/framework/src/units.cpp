@@ -6,7 +6,7 @@
 namespace dualcap::fmu {
 namespace {
 
-constexpr std::array<UnitDefinition, 20> kUnits{{
+constexpr std::array<UnitDefinition, 21> kUnits{{
     {.name = "m", .m = 1},
     {.name = "m2", .m = 2},
     {.name = "s", .s = 1},
@@ -21,6 +21,7 @@ constexpr std::array<UnitDefinition, 20> kUnits{{
     {.name = "N/m", .kg = 1, .s = -2},
     {.name = "N.s/m", .kg = 1, .s = -1},
     {.name = "N.m.s/rad", .kg = 1, .m = 2, .s = -1, .rad = -1},
+    {.name = "N.m/rad", .kg = 1, .m = 2, .s = -2, .rad = -1},
     {.name = "kg.m2", .kg = 1, .m = 2},
     {.name = "kg.m/s", .kg = 1, .m = 1, .s = -1},
     {.name = "kg.m2/s", .kg = 1, .m = 2, .s = -1},

@@ -106,27 +106,46 @@ std::string count_of(const std::vector<VariantResult>& results, const std::strin
   return r == nullptr ? std::string("(not run)") : std::to_string(r->tallies.total.*field) + " in `" + name + "`";
 }
 
-// Why the default reading is the default: written before the score, and not changed by it.
+// The default reading is argued once, in docs/MODEL.md; the report links to it.
 void default_reading(std::string& out) {
-  out += "## The default reading: capture as a held grasp\n\n";
+  out += "## The default reading\n\n";
   out +=
-      "The paper calls capture a \"final capture state\" (Sec. 4.2, step 5) after which \"the base of the robot and "
-      "the target rotational motion converges at a constant velocity\" (Sec. 6.1.3): the target is held and moves "
-      "with the robot. A touch of both hands in one communication step is not that: two compliant hands that meet "
-      "a disc at once let it bounce off both. So the default reading (docs/MODEL.md §5.4) is:\n\n"
-      "- when both hands touch, the controller closes them on the target: each hand moves towards the target's "
-      "centre at `controller.capture.squeeze_speed` (20 mm/s) relative to the target. Against the target the "
-      "velocity servo turns that into a steady squeeze force, and the squeeze's Coulomb friction brakes the spin;\n"
-      "- the capture is confirmed when both contacts have lasted without a break for `controller.capture.hold_time` "
-      "(0.25 s: longer than any single impact, which against an effective mass up to the target's 3.55 kg lasts at "
-      "most pi sqrt(m/k) = 0.197 s at k = 900 N/m) and the target moves with the base: its velocity relative to the "
-      "base frame below 10 mm/s and its spin relative to the base's below 0.1 rad/s;\n"
-      "- a contact that opens first ends the grasp and the repeated impacts go on; when both open in one step, the "
-      "arm the target moves towards tracks it.\n\n"
-      "The controller and the outcome rules confirm the grasp with the same function on the same signals. Tables 1 "
-      "and 2 stay as printed; no parameter was tuned to a statement. The earlier reading (both hands in contact in "
-      "one step) is the variant `one_step_rule`; the rows below it vary the grasp's own parameters around their "
-      "derived values, then the causes the earlier reading needed.\n\n";
+      "The capture sequence as docs/MODEL.md §4 and §5.4 argue it from the paper and the physics, before any score: "
+      "held arms that hold (a joint stiffness about a reference that keeps the hand still in the inertial frame), "
+      "an impact that ends (at the latest after the longest possible single impact, 0.25 s), a target at rest "
+      "approached at V_h, a grasp that closes in relative to the robot and is confirmed when held, theta_h's sense "
+      "chosen by the first confluence point (mirror-symmetric), and the target started 10 mm towards hand 2 so that "
+      "one hand touches first (docs/MODEL.md §2). Tables 1 and 2 stay as printed; no parameter was tuned to a "
+      "statement. The variant `earlier` sets every one of these choices back; `only_X` adds one choice to `earlier`, "
+      "`without_X` removes one from the default (the ablation below).\n\n";
+}
+
+// The ablation: each choice alone on the earlier reading and removed from the default.
+void ablation(std::string& out, const std::vector<VariantResult>& results) {
+  const VariantResult* earlier = find(results, "earlier");
+  if (earlier == nullptr) return;
+  const VariantResult& base = results.front();
+  const auto statements_held = [](const VariantResult& r) {
+    int held = 0;
+    for (const Finding& f : r.findings) held += f.verdict == Verdict::reproduced;
+    return held;
+  };
+  out += "## Ablation: each choice alone and removed\n\n";
+  out += "| choice | alone on `earlier`: green / red / orange | statements held | removed from the default: green / "
+         "red / orange | statements held |\n|---|---|---|---|---|\n";
+  out += "| none (`earlier`) / all (`" + base.variant.name + "`) | " + outcome_counts(earlier->tallies.total) + " | " +
+         std::to_string(statements_held(*earlier)) + " | " + outcome_counts(base.tallies.total) + " | " +
+         std::to_string(statements_held(base)) + " |\n";
+  for (const char* choice : {"hold", "impact_end", "rest_approach", "robot_grasp", "mirror", "one_hand_first"}) {
+    const VariantResult* alone = find(results, std::string("only_") + choice);
+    const VariantResult* without = find(results, std::string("without_") + choice);
+    out += std::string("| ") + choice + " | ";
+    out += alone ? outcome_counts(alone->tallies.total) + " | " + std::to_string(statements_held(*alone)) : "– | –";
+    out += " | ";
+    out += without ? outcome_counts(without->tallies.total) + " | " + std::to_string(statements_held(*without)) : "– | –";
+    out += " |\n";
+  }
+  out += "\n";
 }
 
 // What the comparison shows about our model, with the numbers of these sweeps.
@@ -135,31 +154,28 @@ void discussion(std::string& out, const std::vector<VariantResult>& results) {
   const Tally& t = base.tallies.total;
   out += "## What the readings show\n\n";
   out += format(
-      "1. **The symmetric start.** Under the default reading %d of the %d runs of `%s` are captures, %d of them at the "
-      "first contact of each hand; the earlier reading captures %s at the first contact, because both hands reach "
-      "the mirror-symmetric target in the same step.\n",
-      t.capture, t.runs(), base.variant.name.c_str(), t.first_contact_captures,
-      count_of(results, "one_step_rule", &Tally::first_contact_captures).c_str());
+      "1. **How the default's runs end.** In `%s`: %d captures (%d at the first contact), %d base collisions, %d "
+      "escapes: %d by the end time, %d with an arm singular, %d with the tracking arm unable to reach its confluence "
+      "point, %d with the target out of reach (%.2f m from the base).\n",
+      base.variant.name.c_str(), t.capture, t.first_contact_captures, t.base_collision, t.escape,
+      t.escapes_by_end_time, t.escapes_singular, t.escapes_cannot_reach, t.escapes_out_of_reach,
+      scenario::OutcomeRules{}.reach_limit);
   out += format(
-      "2. **How the others end (orange).** In `%s`: %d escapes, %d by the end time, %d with an arm singular, %d "
-      "with the tracking arm unable to reach its confluence point, %d with the target out of reach (%.2f m from the "
-      "base); red: %d base collisions.\n",
-      base.variant.name.c_str(), t.escape, t.escapes_by_end_time, t.escapes_singular, t.escapes_cannot_reach,
-      t.escapes_out_of_reach, scenario::OutcomeRules{}.reach_limit, t.base_collision);
+      "2. **The start.** Captures with the target 10 mm towards hand 1 / 5 mm / 20 mm towards hand 2: %s / %s / %s; "
+      "centred (both hands touch at once): %s; base collisions with the target also 5 mm towards the base: %s.\n",
+      count_of(results, "target_dx_m10mm", &Tally::capture).c_str(),
+      count_of(results, "target_dx_p5mm", &Tally::capture).c_str(),
+      count_of(results, "target_dx_p20mm", &Tally::capture).c_str(),
+      count_of(results, "without_one_hand_first", &Tally::capture).c_str(),
+      count_of(results, "target_dy_m5mm", &Tally::base_collision).c_str());
   out += format(
-      "3. **The grasp's own parameters.** Captures with a hold time of 0.2 s / 0.3 s: %s / %s; with a squeeze of "
-      "10 / 40 mm/s: %s / %s (the column \"same outcome as\" counts the runs they leave unchanged).\n",
-      count_of(results, "hold_0.2s", &Tally::capture).c_str(), count_of(results, "hold_0.3s", &Tally::capture).c_str(),
-      count_of(results, "squeeze_10mm_s", &Tally::capture).c_str(),
-      count_of(results, "squeeze_40mm_s", &Tally::capture).c_str());
-  out += format(
-      "4. **Base collisions** need a hand hitting above the target's centre (Sec. 6.1.2): %s, and %s with the target "
-      "started 10 mm towards the base.\n",
-      count_of(results, base.variant.name, &Tally::base_collision).c_str(),
-      count_of(results, "target_dy_m10mm", &Tally::base_collision).c_str());
+      "3. **Variants from evidence.** Captures with tips of 0.02 m: %s; with the target's inertia 0.03583 / 0.01775 "
+      "kg m2: %s / %s.\n",
+      count_of(results, "tip_d20mm", &Tally::capture).c_str(), count_of(results, "ring_inertia", &Tally::capture).c_str(),
+      count_of(results, "disc_inertia", &Tally::capture).c_str());
   out +=
-      "5. **Repeated impacts are sensitive.** A cell's outcome can change with a millimetre of the start: the "
-      "probability maps below give each cell's outcomes under small uncertainties of the start.\n\n";
+      "4. **Repeated impacts are sensitive.** A cell's outcome can change with a millimetre of the start: the "
+      "probability maps below give each cell's outcomes under the start's uncertainty.\n\n";
 }
 
 // Each cell's outcomes as probabilities, summarised per V_h; the maps are the figure.
@@ -224,9 +240,10 @@ std::string reproduction_report(const ReportContext& context, const std::vector<
   out += "## The score: every reading against the paper's statements\n\n";
   summary_table(out, results);
   out += "\n";
+  ablation(out, results);
   discussion(out, results);
   if (context.probability) probability_section(out, *context.probability);
-  out += "## The default reading\n\n";
+  out += "## The default reading's results\n\n";
   variant_section(out, results.front(), "###");
   if (results.size() > 1) {
     out += "## Variants: the plausible causes\n\n";

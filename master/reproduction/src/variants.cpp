@@ -6,53 +6,75 @@
 namespace dualcap::reproduction {
 namespace {
 
-// The off-centre start the cause variants build on: +10 mm is the smallest offset of the
-// probes whose first contact is one-sided in every run of the grid.
-constexpr const char* kReferenceOffset = "plant.init.target.dx=0.01";
-constexpr const char* kReference = "target_dx_p10mm";
+// The earlier reading of each choice of the capture sequence (docs/MODEL.md §4, §5.4), one
+// setting each, so that the ablation can add or remove one at a time.
+const std::vector<std::string> kEarlierHold{"controller.control.hold_stiffness=0"};
+const std::vector<std::string> kEarlierImpactEnd{"controller.capture.longest_impact=0", "controller.capture.release_time=0"};
+const std::vector<std::string> kEarlierRest{"controller.control.rest_at_approach_speed=0", "controller.control.rest_velocity=1e-9"};
+const std::vector<std::string> kEarlierGrasp{"controller.capture.grasp_frame=0"};
+const std::vector<std::string> kEarlierSense{"controller.control.tracking_sense=0"};
+const std::vector<std::string> kCentredStart{"plant.init.target.dx=0"};
+
+struct Choice {
+  const char* name;  // suffix of the variant names
+  const char* what;  // the choice in words
+  const std::vector<std::string>* earlier;
+};
+const Choice kChoices[] = {
+    {"hold", "held arms that hold (joint stiffness about a still-hand reference)", &kEarlierHold},
+    {"impact_end", "an impact that ends (longest impact 0.25 s, release 10 ms)", &kEarlierImpactEnd},
+    {"rest_approach", "a target at rest approached at V_h", &kEarlierRest},
+    {"robot_grasp", "the grasp closing in relative to the robot", &kEarlierGrasp},
+    {"mirror", "theta_h's sense chosen by the first confluence point (mirror-symmetric)", &kEarlierSense},
+    {"one_hand_first", "the target 10 mm towards hand 2 (one hand first)", &kCentredStart},
+};
+
+std::vector<std::string> joined(std::initializer_list<const std::vector<std::string>*> parts) {
+  std::vector<std::string> all;
+  for (const auto* part : parts) all.insert(all.end(), part->begin(), part->end());
+  return all;
+}
 
 std::vector<Variant> make_variants() {
-  return {
-      {"table2", "the default reading: Tables 1 and 2 as printed, capture as a held grasp (docs/MODEL.md §5.4)", {}, true, ""},
-      {"one_step_rule",
-       "the earlier reading of capture: both hands in contact in one communication step (controller.capture.rule = 0)",
-       {"controller.capture.rule=0"}, true, "table2"},
-      {"hold_0.2s", "the grasp confirmed after 0.2 s of both contacts (default 0.25 s; one impact lasts at most 0.197 s)",
-       {"controller.capture.hold_time=0.2"}, false, "table2"},
-      {"hold_0.3s", "the grasp confirmed after 0.3 s of both contacts", {"controller.capture.hold_time=0.3"}, false, "table2"},
-      {"squeeze_10mm_s", "the hands close in on the target at 10 mm/s (default 20 mm/s)",
-       {"controller.capture.squeeze_speed=0.01"}, false, "table2"},
-      {"squeeze_40mm_s", "the hands close in on the target at 40 mm/s", {"controller.capture.squeeze_speed=0.04"}, false,
-       "table2"},
-      {"link3_literal",
-       "Table 1's arm-2 link 3 as printed (0.06109 m, docs/MODEL.md §1.4): hand 2 starts 0.8 mm further away",
-       {"plant.arm2.link3.length=0.06109"}, false, "table2"},
-      {"target_dx_p2mm", "the target 2 mm towards hand 2: a one-sided first contact by hand 2", {"plant.init.target.dx=0.002"}, false, "table2"},
-      {"target_dx_p5mm", "the target 5 mm towards hand 2", {"plant.init.target.dx=0.005"}, false, "table2"},
-      {"target_dx_p10mm", "the target 10 mm towards hand 2 (the reference off-centre start of the rows below)",
-       {kReferenceOffset}, true, "table2"},
-      {"target_dx_m10mm", "the target 10 mm towards hand 1: the first hit by the other hand, against the spin",
-       {"plant.init.target.dx=-0.01"}, false, "table2"},
-      {"target_dx_p20mm", "the target 20 mm towards hand 2", {"plant.init.target.dx=0.02"}, false, "table2"},
-      {"target_dy_m10mm",
-       "+10 mm along x and 10 mm towards the base: the hands hit above the target's centre (Sec. 6.1.2's "
-       "mechanism of the base collision)",
-       {kReferenceOffset, "plant.init.target.dy=-0.01"}, false, kReference},
-      {"unclamped_normal", "+10 mm, and Eq. (3) unclamped: the damper may pull while the bodies separate",
-       {kReferenceOffset, "contact.contact.normal_law=1"}, false, kReference},
-      {"link3_com_tip", "+10 mm, and link 3's centre of mass at the tip-sphere centre (the hand's mass at the hand)",
-       {kReferenceOffset, "both_arms.link3.com_ratio=1"}, false, kReference},
-      {"step_0.5ms", "+10 mm, and a 0.5 ms communication step (half the sample-and-hold delay)",
-       {kReferenceOffset, "run.step=0.0005"}, false, kReference},
-      {"confluence_offset_rs", "+10 mm, and the confluence point moved out by r_s: the hand arrives touching (docs/MODEL.md §4)",
-       {kReferenceOffset, "controller.control.confluence_offset=0.1"}, false, kReference},
-      {"rest_speed",
-       "+10 mm, and the hand heading for a target slower than 5 mm/s at 0.05 m/s (Eq. 19 commands a speed "
-       "proportional to |v_t|)",
-       {kReferenceOffset, "controller.control.rest_speed=0.05", "controller.control.rest_velocity=0.005"}, false, kReference},
-      {"disc_inertia", "+10 mm, and the target's inertia of a uniform disc (0.01775 kg m2, docs/MODEL.md §1.5)",
-       {kReferenceOffset, "plant.target.inertia=0.01775"}, false, kReference},
+  std::vector<Variant> v{
+      {"table2", "the default reading (docs/MODEL.md §4, §5.4): Tables 1 and 2 as printed, the start 10 mm off-centre",
+       {}, true, ""},
+      {"earlier", "every choice of the capture sequence as in the earlier reading (the ablation's starting point)",
+       joined({&kEarlierHold, &kEarlierImpactEnd, &kEarlierRest, &kEarlierGrasp, &kEarlierSense, &kCentredStart}),
+       true, "table2"},
   };
+  // The ablation: each choice alone on the earlier reading, then each removed from the default.
+  for (const Choice& c : kChoices) {
+    std::vector<std::string> others;
+    for (const Choice& o : kChoices) {
+      if (&o != &c) others.insert(others.end(), o.earlier->begin(), o.earlier->end());
+    }
+    v.push_back({std::string("only_") + c.name, std::string("the earlier reading plus ") + c.what, others, false,
+                 "earlier"});
+  }
+  for (const Choice& c : kChoices) {
+    v.push_back({std::string("without_") + c.name, std::string("the default without ") + c.what, *c.earlier, false,
+                 "table2"});
+  }
+  const std::vector<Variant> more{
+      {"one_step_rule", "capture when both hands touch in one communication step (controller.capture.rule = 0)",
+       {"controller.capture.rule=0"}, false, "table2"},
+      {"target_dx_m10mm", "the start's sign: the target 10 mm towards hand 1, which then hits first",
+       {"plant.init.target.dx=-0.01"}, false, "table2"},
+      {"target_dx_p5mm", "the start's size: 5 mm towards hand 2 (at 0.3 m/s both hands touch)",
+       {"plant.init.target.dx=0.005"}, false, "table2"},
+      {"target_dx_p20mm", "the start's size: 20 mm towards hand 2", {"plant.init.target.dx=0.02"}, false, "table2"},
+      {"target_dy_m5mm", "5 mm towards the base as well: the hands hit above the target's centre (Sec. 6.1.2)",
+       {"plant.init.target.dy=-0.005"}, false, "table2"},
+      {"tip_d20mm", "hand tips of 0.02 m diameter (the lab's public simulations use 0.02-0.03 m; docs/MODEL.md §1.7)",
+       {"plant.tip.radius=0.01"}, false, "table2"},
+      {"ring_inertia", "the target's inertia 0.03583 kg m2, a thin ring's order (docs/MODEL.md §1.5)",
+       {"plant.target.inertia=0.03583"}, false, "table2"},
+      {"disc_inertia", "the target's inertia of a uniform disc (0.01775 kg m2, docs/MODEL.md §1.5)",
+       {"plant.target.inertia=0.01775"}, false, "table2"},
+  };
+  v.insert(v.end(), more.begin(), more.end());
+  return v;
 }
 
 }  // namespace
@@ -94,7 +116,7 @@ std::vector<Variant> select_variants(std::string_view names) {
 
 std::vector<sweep::Distribution> start_uncertainty() {
   return sweep::parse_distributions(
-      "plant.init.target.dx = uniform -0.001 0.001\n"
+      "plant.init.target.dx = uniform 0.008 0.012\n"
       "plant.init.target.dy = uniform -0.001 0.001\n"
       "plant.init.target.omega = uniform 2.85 3.15\n",
       "the start's uncertainty");

@@ -6,6 +6,7 @@
 #include <limits>
 #include <numbers>
 #include <stdexcept>
+#include <type_traits>
 #include <utility>
 
 #include "dualcap/field_error.hpp"
@@ -62,6 +63,18 @@ class Rows {
              s.scenario.propagate_geometry();
            },
            std::move(mirrors));
+  }
+  // An enum or bool of the libraries declared by the FMU as the integer 0 or 1; `field` as for real().
+  template <class Field>
+  void choice(std::string name, std::string description, Field field, std::string requirement = "0 or 1") {
+    const std::string checked = name;
+    system(std::move(name), "", ValueKind::integer, std::move(description),
+           [field](const S& s) { return static_cast<double>(field(s)); },
+           [field, checked, requirement](S& s, double v) {
+             if (v != 0.0 && v != 1.0) throw FieldError(checked, requirement, v);
+             using Value = std::remove_reference_t<decltype(field(s))>;
+             field(s) = static_cast<Value>(static_cast<int>(v));
+           });
   }
   template <class Field>
   void run(std::string name, std::string unit, std::string description, Field field) {
@@ -217,6 +230,11 @@ void add_control_rows(Rows& rows) {
   rows.real("controller.control.confluence_offset", "m",
             "confluence point moved out by this (r_s: arrive touching, docs/MODEL.md §4)",
             [](auto& s) -> auto& { return s.scenario.control.tracking.confluence_offset; });
+  rows.choice("controller.control.tracking_sense",
+              "1: of the two paths at theta_h, the one whose confluence point the target reaches first; 0: +theta_h for both arms",
+              [](auto& s) -> auto& { return s.scenario.control.tracking.sense; });
+  rows.choice("controller.control.rest_at_approach_speed", "1: a target at rest is approached at V_h; 0: at rest_speed",
+              [](auto& s) -> auto& { return s.scenario.control.rest_at_approach_speed; });
   rows.real("controller.control.rest_speed", "m/s", "hand speed towards x_p while the target is at rest",
             [](auto& s) -> auto& { return s.scenario.control.tracking.rest_speed; });
   rows.real("controller.control.rest_velocity", "m/s", "target speed below which the target counts as at rest",
@@ -225,6 +243,10 @@ void add_control_rows(Rows& rows) {
             [](auto& s) -> auto& { return s.scenario.control.tracking.max_hand_speed; });
   rows.real("controller.control.joint_rate_gain", "N.m.s/rad", "joint servo: tau = gain * (phidot_d - phidot)",
             [](auto& s) -> auto& { return s.scenario.control.joint_rate_gain; });
+  rows.real("controller.control.hold_stiffness", "N.m/rad", "a held arm's joint stiffness about its still-hand reference (0: rate servo alone)",
+            [](auto& s) -> auto& { return s.scenario.control.hold_stiffness; });
+  rows.real("controller.control.hold_engage_speed", "m/s", "a held arm's stiffness engages once its hand is slower than this (0: at once)",
+            [](auto& s) -> auto& { return s.scenario.control.hold_engage_speed; });
   rows.real("controller.control.max_joint_torque", "N.m", "joint torque saturation",
             [](auto& s) -> auto& { return s.scenario.control.max_joint_torque; });
   rows.real("controller.control.singularity_damping", "m", "damped least squares lambda at manipulability 0",
@@ -235,13 +257,15 @@ void add_control_rows(Rows& rows) {
 
 // The capture (docs/MODEL.md §5.4): the controller's grasp, which the outcome rules share.
 void add_capture_rows(Rows& rows) {
-  rows.system("controller.capture.rule", "", ValueKind::integer,
+  rows.choice("controller.capture.rule",
               "1: a held grasp (both contacts held, the target at rest on the robot); 0: both hands touch in one step",
-              [](const S& s) { return static_cast<double>(s.scenario.control.grasp.rule); },
-              [](S& s, double v) {
-                if (v != 0.0 && v != 1.0) throw FieldError("controller.capture.rule", "0 or 1", v);
-                s.scenario.control.grasp.rule = static_cast<controller::CaptureRule>(static_cast<int>(v));
-              });
+              [](auto& s) -> auto& { return s.scenario.control.grasp.rule; });
+  rows.choice("controller.capture.grasp_frame", "both hands touching: they close in relative to 1 the robot, 0 the target",
+              [](auto& s) -> auto& { return s.scenario.control.grasp.frame; });
+  rows.real("controller.capture.longest_impact", "s", "an impact lasting this long is over even if the overlap remains (0: off)",
+            [](auto& s) -> auto& { return s.scenario.control.impact.longest_impact; });
+  rows.real("controller.capture.release_time", "s", "a contact reopening within this time is the same impact (0: off)",
+            [](auto& s) -> auto& { return s.scenario.control.impact.release_time; });
   rows.real("controller.capture.hold_time", "s", "both contacts held at least this long (longer than one impact)",
             [](auto& s) -> auto& { return s.scenario.control.grasp.hold_time; });
   rows.real("controller.capture.squeeze_speed", "m/s", "both hands touching: each closes in on the target at this speed",
@@ -257,13 +281,8 @@ void add_contact_rows(Rows& rows) {
   rows.real("contact.contact.stiffness", "N/m", "k_p (Eq. 3)", [](auto& s) -> auto& { return s.scenario.contact.stiffness; });
   rows.real("contact.contact.damping", "N.s/m", "c_p (Eq. 3)", [](auto& s) -> auto& { return s.scenario.contact.damping; });
   rows.real("contact.contact.friction", "", "mu, Coulomb (Eqs. 5-6)", [](auto& s) -> auto& { return s.scenario.contact.friction; });
-  rows.system("contact.contact.normal_law", "", ValueKind::integer,
-              "0: F_n = max(0, k delta + c delta_dot) (docs/MODEL.md §3); 1: Eq. (3) as printed",
-              [](const S& s) { return s.scenario.contact.normal_law == contact::NormalLaw::clamped ? 0.0 : 1.0; },
-              [](S& s, double v) {
-                if (v != 0.0 && v != 1.0) throw FieldError("contact.contact.normal_law", "0 (clamped) or 1 (literal)", v);
-                s.scenario.contact.normal_law = v == 0.0 ? contact::NormalLaw::clamped : contact::NormalLaw::literal;
-              });
+  rows.choice("contact.contact.normal_law", "0: F_n = max(0, k delta + c delta_dot) (docs/MODEL.md §3); 1: Eq. (3) as printed",
+              [](auto& s) -> auto& { return s.scenario.contact.normal_law; }, "0 (clamped) or 1 (literal)");
   rows.real("contact.contact.friction_regularisation", "m/s", "> 0: sgn(v) replaced by tanh(v / this)",
             [](auto& s) -> auto& { return s.scenario.contact.friction_regularisation; });
 }

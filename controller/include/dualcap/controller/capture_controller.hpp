@@ -14,10 +14,27 @@ namespace dualcap::controller {
 struct ControllerParameters {
   PathTrackingParameters tracking;
   GraspParameters grasp;  // when both hands touch, and when that is a capture (docs/MODEL.md §5.4)
+  ImpactParameters impact;  // when a touch is an impact, and when it is over (docs/MODEL.md §4)
   double approach_speed = 0.25;     // V_h, m/s (Table 2: hand 1 at +V_h x, hand 2 at -V_h x)
+  // A target at rest (|v_t| < tracking.rest_velocity) is approached at V_h, the speed of step (1)
+  // of Sec. 4.2, instead of tracking.rest_speed: Eq. (19) gives zero there.
+  bool rest_at_approach_speed = true;
   // N m s/rad: tau = gain * (phidot_d - phidot). Stable at a 1 ms step for every pose and free
   // of overshoot near the working pose; design and measurements in capture_controller.cpp.
   double joint_rate_gain = 2.0;
+  // N m/rad: a held arm (Sec. 4.2 (3): both arms while an impact is under way, the other arm
+  // while one tracks) adds tau += stiffness (phi_ref - phi), phi_ref latched when the hold begins
+  // and advanced by the joint rates that keep the hand still in the inertial frame. The rate
+  // servo alone yields to the impact and absorbs the target; this makes the wrist compliance
+  // (900 N/m), not the servo, set the rebound. Stability and scale in capture_controller.cpp.
+  // 0: the rate servo alone (the earlier reading).
+  double hold_stiffness = 800.0;
+  // m/s: the stiffness engages once the held hand is slower than this in the inertial frame;
+  // until then the rate servo stops the arm at its own bandwidth (time constant about 46 ms), as
+  // an arm that was moving when the hold began is stopped. 10 mm/s: the grasp's "at rest" speed,
+  // a fifth of the slowest V_h. A hand at rest when the hold begins is held at once. 0: the
+  // stiffness engages at once, and a moving arm is stopped within about 20 ms.
+  double hold_engage_speed = 0.01;
   double max_joint_torque = 50.0;   // N m, per joint saturation
   // Damped least squares lambda at manipulability 0, m: a singular direction then gets at most
   // 1 / (2 lambda) = 25 rad/s of joint rate per m/s of commanded hand rate.
@@ -35,6 +52,16 @@ struct ControllerInputs {
   plant::RobotVector qdot = plant::RobotVector::Zero();
   BodyState2 target;
   std::array<bool, 2> in_contact{false, false};
+};
+
+// The held arms' joint references: part of the controller's state (FMU state included).
+struct HoldState {
+  std::array<bool, 2> held{false, false};     // the arm held at the previous control point
+  std::array<bool, 2> engaged{false, false};  // its stiffness engaged (the arm has stopped)
+  plant::JointVector reference = plant::JointVector::Zero();      // phi_ref of the held arms
+  plant::JointVector rate_command = plant::JointVector::Zero();   // phidot_d of that point
+  double time = 0.0;                                              // s, of that point
+  bool operator==(const HoldState&) const = default;
 };
 
 struct ControllerOutputs {
@@ -65,13 +92,20 @@ class CaptureController {
 
   const SequenceState& sequence_state() const { return sequence_.state(); }
   void set_sequence_state(const SequenceState& s) { sequence_.set_state(s); }
+  const HoldState& hold_state() const { return hold_; }
+  void set_hold_state(const HoldState& h) { hold_ = h; }
   const ControllerOutputs& outputs() const { return out_; }
   const ControllerParameters& parameters() const { return params_; }
 
  private:
+  // The arms whose hand command is "hold still" in this phase.
+  std::array<bool, 2> held_arms(const SequenceState& seq) const;
+
   plant::RobotModel model_;
   ControllerParameters params_;
+  PathTrackingParameters tracking_;  // params_.tracking with the rest speed resolved
   CaptureSequence sequence_;
+  HoldState hold_;
   plant::RobotKinematics kin_;
   ControllerOutputs out_;
 };

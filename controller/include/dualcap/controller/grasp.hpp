@@ -13,15 +13,25 @@ enum class CaptureRule : int {
   held_grasp = 1,          // both contacts held for hold_time and the target at rest on the robot
 };
 
+// The frame in which the hands close in once both touch (docs/MODEL.md §5.4).
+enum class GraspFrame : int {
+  target = 0,  // each hand at the target's velocity plus the squeeze (the earlier reading)
+  robot = 1,   // each hand at the velocity the base carries at its tip plus the squeeze
+};
+
 struct GraspParameters {
   CaptureRule rule = CaptureRule::held_grasp;
+  // robot: the hands hold the target still on the robot, so the contacts' damping and friction
+  // brake its motion relative to the base; moving with the target instead leaves that motion
+  // undamped, and the grasp escorts the target away.
+  GraspFrame frame = GraspFrame::robot;
   // s. Longer than any single impact: a touch against an effective mass m <= m_t lasts at most
   // pi sqrt(m_t / k) = 0.197 s (3.55 kg, k = 900 N/m; the damper only shortens it), so two
   // contacts that both outlast it are not a simultaneous bounce. 0.25 s keeps a 25 % margin for
   // the damping's phase lag and the sampling (docs/MODEL.md §5.4).
   double hold_time = 0.25;
   // m/s: while both hands touch, each closes in towards the target's centre at this speed
-  // relative to the target. A blocked velocity servo turns it into a steady squeeze force
+  // (relative to the frame above). A blocked velocity servo turns it into a steady squeeze force
   // F ~ G v / |J|^2 (sub-newton here: sub-millimetre penetration, far from the joint torque
   // limit), and that force's Coulomb friction brakes the spin. 20 mm/s is 40 % of the slowest
   // approach speed of the paper's grid (0.05 m/s): a squeeze, not a new impact.

@@ -55,6 +55,15 @@ struct PlantState {
 // The target's position is the midpoint between the two tip-sphere centres at the given robot
 // pose plus target_offset, so it follows the geometry and the pose (Sec. 5.2: both hands on a
 // line through the target's centre of mass).
+// The default reading's start (docs/MODEL.md §2, "The start"): the target 10 mm from the midpoint
+// towards hand 2. Sec. 4.2 (1) has both hands close in "until either hand contacts the target" and
+// the impacts then alternate; with the target exactly midway both hands touch in the same step.
+// When hand 2 touches, hand 1 is 2 dx further from the target, and the rate servo stops its arm
+// over about V_h tau = 14 mm at 0.3 m/s (tau = 46 ms, the servo's slowest time constant): 2 dx
+// must exceed that at every V_h of the grid, so dx >= 7 mm; 10 mm keeps a margin for the lag of
+// the stop. Table 2's midpoint is an offset of 0.
+inline constexpr double kReadingTargetOffsetX = 0.01;  // m
+
 struct InitialConditions {
   Eigen::Vector3d base_pose = Eigen::Vector3d::Zero();  // x, y (m), theta (rad)
   Eigen::Vector3d base_rate = Eigen::Vector3d::Zero();  // vx, vy (m/s), omega (rad/s)

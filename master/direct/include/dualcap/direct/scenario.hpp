@@ -15,7 +15,7 @@ struct Scenario {
   controller::ControllerParameters control{};
   // The state at t = 0 (Table 2); its approach_speed is the plant's V_h, which paper() also
   // gives the controller's approach command.
-  plant::InitialConditions initial{};
+  plant::InitialConditions initial{.target_offset = Vec2(plant::kReadingTargetOffsetX, 0.0)};
   double communication_step = 1e-3;  // s
   // > 0: a finer communication step while either hand is in contact at the communication point;
   // communication_step must be a whole multiple of it. 0: off.

@@ -29,8 +29,9 @@ struct Variant {
 // std::invalid_argument naming an unknown variant.
 [[nodiscard]] std::vector<Variant> select_variants(std::string_view names);
 
-// The start's uncertainty of the probability maps: the target's position within +-1 mm of Table
-// 2's and its spin within +-5 % of 3 rad/s (as master/sweep/examples/start_uncertainty.dist).
+// The start's uncertainty of the probability maps: the target's x offset 8-12 mm towards hand 2
+// (the default reading's 10 mm, one hand first, its size uncertain), y within +-1 mm and its spin
+// within +-5 % of 3 rad/s (as master/sweep/examples/start_uncertainty.dist).
 [[nodiscard]] std::vector<sweep::Distribution> start_uncertainty();
 
 }  // namespace dualcap::reproduction

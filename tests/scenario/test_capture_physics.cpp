@@ -1,0 +1,237 @@
+// The capture sequence's physics on the in-process path (docs/MODEL.md §3, §4, §5.4): a held hand
+// that holds, the momentum of a first impact, a resting target approached, a grasp that stops the
+// target on the robot, and a law that is mirror-symmetric between the arms.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <optional>
+#include <vector>
+
+#include "dualcap/controller/capture_controller.hpp"
+#include "dualcap/direct/direct_simulation.hpp"
+#include "dualcap/scenario/direct_run.hpp"
+
+using namespace dualcap;
+
+namespace {
+
+constexpr double kStep = 1e-3;
+
+// The contact law's own impact against one mass, integrated finely: what a hand that holds
+// perfectly still would give (clamped spring-damper, docs/MODEL.md §3).
+struct OneMassImpact {
+  double restitution, overlap_duration;
+};
+OneMassImpact one_mass_impact(double mass, const contact::ContactParameters& c, double speed) {
+  const double dt = 1e-7;
+  double delta = 0.0, rate = speed, t = 0.0;
+  do {
+    const double force = std::max(0.0, c.stiffness * delta + c.damping * rate);
+    rate -= dt * force / mass;
+    delta += dt * rate;
+    t += dt;
+  } while (delta > 0.0);
+  return {-rate / speed, t};
+}
+
+// One impact of a hand, as seen at the communication points.
+struct Impact {
+  double start = 0.0, end = 0.0;
+  double speed_in = 0.0, speed_out = 0.0;  // relative normal speed, m/s
+  Vec2 target_velocity_out = Vec2::Zero();
+};
+
+// Runs until arm `arm`'s first contact has ended and returns it.
+std::optional<Impact> first_impact_of(const direct::Scenario& s, int arm, double until) {
+  direct::DirectSimulation sim(s);
+  const auto k = static_cast<std::size_t>(arm);
+  std::optional<Impact> impact;
+  double rate_before = 0.0;
+  while (sim.time() < until) {
+    const direct::StepSignals& p = sim.signals();
+    const contact::ContactResult& c = p.contacts[k];
+    if (c.in_contact && !impact) {
+      impact = Impact{.start = p.time, .speed_in = rate_before};
+    } else if (!c.in_contact && impact) {
+      impact->end = p.time;
+      impact->speed_out = -c.penetration_rate;
+      impact->target_velocity_out = p.state.target().velocity;
+      return impact;
+    }
+    rate_before = c.penetration_rate;
+    if (!sim.advance(p.time + kStep).ok) return std::nullopt;
+  }
+  return std::nullopt;
+}
+
+direct::Scenario target_sent_at_held_hand(double speed) {
+  direct::Scenario s = direct::Scenario::paper(65.0, 7.0, 0.0);  // V_h = 0: the arms start at rest
+  s.initial.target_offset = Vec2::Zero();
+  s.initial.target_spin = 0.0;
+  s.initial.target_velocity = Vec2(-speed, 0.0);  // towards hand 1
+  return s;
+}
+
+}  // namespace
+
+class HeldHand : public ::testing::TestWithParam<double> {};
+
+TEST_P(HeldHand, ReboundsWithTheContactLawsRestitution) {
+  // The target sent at hand 1 of an arm at rest: the contact phase holds both arms, and the
+  // wrist's spring-damper, not the servo, sets the rebound (docs/MODEL.md §4, "Held arms"). The
+  // arm's own mass makes the effective mass a little lower than the target's 3.55 kg.
+  const double speed = GetParam();
+  const direct::Scenario s = target_sent_at_held_hand(speed);
+  const std::optional<Impact> impact = first_impact_of(s, 0, 3.0);
+  ASSERT_TRUE(impact.has_value());
+  const OneMassImpact law = one_mass_impact(s.plant.target.mass, s.contact, speed);
+  EXPECT_NEAR(impact->speed_in, speed, 0.02 * speed);
+  const double restitution = impact->speed_out / impact->speed_in;
+  EXPECT_NEAR(restitution, law.restitution, 0.1 * law.restitution) << "law " << law.restitution;
+  EXPECT_NEAR(impact->end - impact->start, law.overlap_duration, 0.1 * law.overlap_duration);
+  // The target leaves the way it came: the held hand did not absorb it.
+  EXPECT_GT(impact->target_velocity_out.x(), 0.7 * speed);
+}
+
+TEST_P(HeldHand, TheRateServoAloneAbsorbsTheTarget) {
+  // The earlier reading (hold_stiffness = 0): the same target is absorbed by the yielding arm.
+  const double speed = GetParam();
+  direct::Scenario s = target_sent_at_held_hand(speed);
+  s.control.hold_stiffness = 0.0;
+  const std::optional<Impact> impact = first_impact_of(s, 0, 3.0);
+  ASSERT_TRUE(impact.has_value());
+  EXPECT_LT(impact->speed_out / impact->speed_in, 0.5);
+}
+
+INSTANTIATE_TEST_SUITE_P(AtThreeSpeeds, HeldHand, ::testing::Values(0.05, 0.15, 0.3));
+
+TEST(FirstImpact, TheTargetsSpeedGrowsWithVh) {
+  // The default start: hand 2 touches first (the target 5 mm towards it), and both arms stop
+  // (docs/MODEL.md §4, "Momentum at impact"). The speed handed to the target grows with V_h.
+  std::vector<double> speeds;
+  for (const double v_h : {0.05, 0.15, 0.3}) {
+    const direct::Scenario s = direct::Scenario::paper(65.0, 7.0, v_h);
+    const std::optional<Impact> impact = first_impact_of(s, 1, 2.0);
+    ASSERT_TRUE(impact.has_value()) << v_h;
+    speeds.push_back(impact->target_velocity_out.norm());
+    EXPECT_LT(impact->target_velocity_out.x(), 0.0) << "pushed towards hand 1";
+  }
+  EXPECT_GT(speeds[0], 0.0);
+  EXPECT_GT(speeds[1], 1.5 * speeds[0]);
+  EXPECT_GT(speeds[2], 1.5 * speeds[1]);
+}
+
+TEST(FirstImpact, OneHandTouchesFirstAtEveryVhOfTheGrid) {
+  for (const double v_h : {0.05, 0.1, 0.15, 0.2, 0.25, 0.3}) {
+    const direct::Scenario s = direct::Scenario::paper(65.0, 7.0, v_h);
+    const std::optional<Impact> impact = first_impact_of(s, 1, 2.0);
+    ASSERT_TRUE(impact.has_value());
+    // Hand 1 has not touched by the end of hand 2's first impact.
+    direct::DirectSimulation sim(s);
+    bool hand1 = false;
+    while (sim.time() < impact->end) {
+      hand1 = hand1 || sim.signals().contacts[0].in_contact;
+      ASSERT_TRUE(sim.advance(sim.time() + kStep).ok);
+    }
+    EXPECT_FALSE(hand1) << "V_h " << v_h;
+  }
+}
+
+TEST(RestingTarget, IsApproachedAtVh) {
+  // Tracking with the target at rest: Eq. (19) gives zero, so the hand heads for the aim point
+  // at V_h, the speed of step (1) (docs/MODEL.md §4).
+  const direct::Scenario s = direct::Scenario::paper(65.0, 7.0, 0.15);
+  controller::CaptureController c(s.plant, s.control);
+  controller::SequenceState tracking;
+  tracking.phase = controller::Phase::tracking;
+  tracking.tracking_arm = 1;
+  c.set_sequence_state(tracking);
+  const plant::PlantState x = s.initial_state();
+  controller::ControllerInputs in{.time = 1.0, .q = x.robot_q(), .qdot = plant::RobotVector::Zero(),
+                                  .target = x.target()};
+  in.target.velocity = Vec2::Zero();
+  const controller::ControllerOutputs& out = c.step(in);
+  EXPECT_NEAR(out.hand_velocity_command[1].norm(), 0.15, 1e-12);
+  EXPECT_LT(out.hand_velocity_command[1].x(), 0.0) << "towards the target";
+  EXPECT_EQ(out.hand_velocity_command[0], Vec2::Zero());
+  // The earlier reading holds still.
+  direct::Scenario earlier = s;
+  earlier.control.rest_at_approach_speed = false;
+  controller::CaptureController e(earlier.plant, earlier.control);
+  e.set_sequence_state(tracking);
+  EXPECT_EQ(e.step(in).hand_velocity_command[1], Vec2::Zero());
+}
+
+TEST(Grasp, TheTargetsMotionOnTheRobotDecaysUntilItHolds) {
+  // Case 3 to its capture: through the grasp that holds, the target's speed and spin relative to
+  // the base fall (docs/MODEL.md §5.4).
+  const direct::Scenario s = direct::Scenario::paper(65.0, 7.0, 0.25);
+  scenario::RunOptions options;
+  options.rules.end_time = 30.0;
+  struct Point {
+    double time, speed, spin;
+  };
+  std::vector<Point> grasp;  // the points of the latest grasp
+  controller::Phase before = controller::Phase::approach;
+  const scenario::RunSummary r = scenario::run_direct(s, options, [&](const scenario::CapturePoint& p) {
+    if (p.phase == controller::Phase::grasp && before != controller::Phase::grasp) grasp.clear();
+    if (p.phase == controller::Phase::grasp || p.phase == controller::Phase::captured) {
+      const BodyState2 base{p.state.q.head<2>(), p.state.q[2], p.state.qdot.head<2>(), p.state.qdot[2]};
+      const controller::RelativeMotion m = controller::relative_motion(base, p.state.target());
+      grasp.push_back({p.signals.outcome.time, m.speed, std::abs(m.spin)});
+    }
+    before = p.phase;
+  });
+  ASSERT_EQ(r.verdict.outcome, scenario::Outcome::capture) << r.verdict.reason;
+  ASSERT_GE(grasp.size(), 250u);
+  EXPECT_GT(grasp.front().spin, 0.5);
+  EXPECT_LT(grasp.back().spin, 0.1);
+  EXPECT_LT(grasp.back().speed, 0.01);
+  // The spin falls over the grasp: each tenth below the tenth before it.
+  const std::size_t tenth = grasp.size() / 10;
+  for (std::size_t i = tenth; i + tenth <= grasp.size(); i += tenth) {
+    EXPECT_LT(grasp[i + tenth - 1].spin, grasp[i - 1].spin) << "at t = " << grasp[i].time;
+  }
+}
+
+TEST(MirrorSymmetry, SpinningTheTargetTheOtherWayMirrorsEveryRun) {
+  // The robot and the law are mirror-symmetric (x -> -x swaps the arms): the mirrored start (the
+  // offset and the spin reversed) gives the mirrored run, arm 1 <-> arm 2.
+  for (const double theta : {55.0, 65.0, 80.0}) {
+    for (const double k_h : {3.0, 13.0}) {
+      for (const double v_h : {0.1, 0.25}) {
+        scenario::RunOptions options;
+        options.rules.end_time = 4.0;
+        direct::Scenario s = direct::Scenario::paper(theta, k_h, v_h);
+        const scenario::RunSummary a = scenario::run_direct(s, options);
+        s.initial.target_offset.x() = -s.initial.target_offset.x();
+        s.initial.target_spin = -s.initial.target_spin;
+        const scenario::RunSummary b = scenario::run_direct(s, options);
+        const std::string at = "theta_h " + std::to_string(theta) + " K_h " + std::to_string(k_h) + " V_h " +
+                               std::to_string(v_h);
+        EXPECT_EQ(a.verdict.outcome, b.verdict.outcome) << at;
+        EXPECT_EQ(a.impacts[0], b.impacts[1]) << at;
+        EXPECT_EQ(a.impacts[1], b.impacts[0]) << at;
+        EXPECT_NEAR(a.final_target_spin, -b.final_target_spin, 1e-6) << at;
+        EXPECT_NEAR(a.final_base_spin, -b.final_base_spin, 1e-6) << at;
+      }
+    }
+  }
+}
+
+TEST(MirrorSymmetry, TheEarlierSenseOfThetaHIsNotSymmetric) {
+  // u_h = R(+theta_h) u_t for both arms: the mirrored start is not the mirrored run.
+  int differ = 0;
+  for (const double theta : {55.0, 65.0, 80.0}) {
+    scenario::RunOptions options;
+    options.rules.end_time = 4.0;
+    direct::Scenario s = direct::Scenario::paper(theta, 7.0, 0.25);
+    s.control.tracking.sense = controller::TrackingSense::same_rotation;
+    const scenario::RunSummary a = scenario::run_direct(s, options);
+    s.initial.target_offset.x() = -s.initial.target_offset.x();
+    s.initial.target_spin = -s.initial.target_spin;
+    const scenario::RunSummary b = scenario::run_direct(s, options);
+    differ += std::abs(a.final_target_spin + b.final_target_spin) > 1e-3;
+  }
+  EXPECT_GT(differ, 0);
+}
