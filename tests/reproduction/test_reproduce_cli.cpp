@@ -59,53 +59,54 @@ int same_outcomes(const std::filesystem::path& a, const std::filesystem::path& b
 TEST(ReproduceCommand, SweepsCasesAndAReportThatMatchesTheTables) {
   ScratchDir dir("reproduce-cli");
   support::write_text(dir / "cases.grid", kCaseGrid);
-  const auto r = run_dualcap({"reproduce", "--grid", "cases.grid", "--variants", "target_dx_p10mm", "--engine", "direct",
+  const auto r = run_dualcap({"reproduce", "--grid", "cases.grid", "--variants", "target_dx_m10mm", "--engine", "direct",
                               "--draws", "2", "--no-figures", "--progress", "none", "--jobs", "2", "--out", "out"},
                              dir.path());
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   const auto out = dir / "out";
   const std::string report = support::read_text(out / "REPRODUCTION.md");
-  const auto baseline = out / "table2" / "sweep.csv", offset_table = out / "target_dx_p10mm" / "sweep.csv";
+  const auto baseline = out / "table2" / "sweep.csv", offset_table = out / "target_dx_m10mm" / "sweep.csv";
   ASSERT_TRUE(std::filesystem::exists(baseline));
   ASSERT_TRUE(std::filesystem::exists(offset_table));
   EXPECT_EQ(summary_row(report, "table2"), expected_row("table2", baseline, "–"));
-  EXPECT_EQ(summary_row(report, "target_dx_p10mm"),
-            expected_row("target_dx_p10mm", offset_table,
+  EXPECT_EQ(summary_row(report, "target_dx_m10mm"),
+            expected_row("target_dx_m10mm", offset_table,
                          std::to_string(same_outcomes(offset_table, baseline)) + " of 27 (`table2`)"));
-  for (const char* variant : {"table2", "target_dx_p10mm"}) {
+  for (const char* variant : {"table2", "target_dx_m10mm"}) {
     const auto table = out / variant / "sweep.csv";
     EXPECT_EQ(support::lines_of(support::read_text(table)).size(), 28u) << variant;  // header + 27 runs
-    for (const char* c : {"case1", "case2", "case3"}) {
-      EXPECT_TRUE(std::filesystem::exists(out / variant / c / "summary.json")) << variant << "/" << c;
+    for (const char* c : {"case1", "case2", "case3"}) {  // the cases of the variants that have them
+      EXPECT_EQ(std::filesystem::exists(out / variant / c / "summary.json"), variant == std::string("table2"))
+          << variant << "/" << c;
     }
   }
-  // What we get (REPRODUCTION.md explains it): under the held grasp no run of Table 2 is captured
-  // at the first, bilateral contact; Case 3 is captured after repeated, alternating impacts within
-  // the paper's time (3.79 s, about 4 s), the capture statement's mechanism.
-  EXPECT_NE(summary_row(report, "table2").find("| `table2` | 6 / 0 / 21 | 0 | – |"), std::string::npos)
+  // What we get (REPRODUCTION.md explains it): under the default reading no run is captured at the
+  // first contact; Case 3 is captured after repeated, alternating impacts, later than the paper's
+  // "about 4 s" (9.2 s), so its statement holds partly.
+  EXPECT_NE(summary_row(report, "table2").find("| `table2` | 12 / 0 / 15 | 0 | – |"), std::string::npos)
       << summary_row(report, "table2");
   const VariantResult table2 = evaluate(Variant{}, read_sweep_results(baseline), 0.0);
   EXPECT_EQ(table2.findings[2].key, "Case 3");
-  EXPECT_EQ(table2.findings[2].verdict, Verdict::reproduced) << table2.findings[2].ours;
+  EXPECT_EQ(table2.findings[2].verdict, Verdict::partly) << table2.findings[2].ours;
   EXPECT_EQ(table2.findings[3].key, "repeated impacts");
   EXPECT_EQ(table2.findings[3].verdict, Verdict::reproduced) << table2.findings[3].ours;
-  EXPECT_NE(report.find("## The default reading: capture as a held grasp"), std::string::npos);
+  EXPECT_NE(report.find("## The default reading\n"), std::string::npos);
   EXPECT_NE(report.find("## The score: every reading against the paper's statements"), std::string::npos);
   EXPECT_NE(report.find("## What the readings show"), std::string::npos);
   // The probability maps of the default reading: every cell of the grid, 2 draws each.
   EXPECT_NE(report.find("## Probability maps (the default reading)"), std::string::npos);
   EXPECT_EQ(support::lines_of(support::read_text(out / "probability" / "sweep.csv")).size(), 1u + 27u * 2u);
-  EXPECT_NE(report.find("### `target_dx_p10mm`"), std::string::npos);
+  EXPECT_NE(report.find("### `target_dx_m10mm`"), std::string::npos);
 
   // --report-only rewrites the report from the tables alone (no run, so no run times in it).
   std::filesystem::remove(out / "REPRODUCTION.md");
-  const auto again = run_dualcap({"reproduce", "--grid", "cases.grid", "--variants", "target_dx_p10mm", "--report-only", "--draws", "2",
+  const auto again = run_dualcap({"reproduce", "--grid", "cases.grid", "--variants", "target_dx_m10mm", "--report-only", "--draws", "2",
                                   "--engine", "direct", "--out", "out"},
                                  dir.path());
   ASSERT_EQ(again.exit_code, 0) << again.err;
   const std::string rewritten = support::read_text(out / "REPRODUCTION.md");
   EXPECT_EQ(summary_row(rewritten, "table2"), summary_row(report, "table2"));
-  EXPECT_EQ(summary_row(rewritten, "target_dx_p10mm"), summary_row(report, "target_dx_p10mm"));
+  EXPECT_EQ(summary_row(rewritten, "target_dx_m10mm"), summary_row(report, "target_dx_m10mm"));
 
   // A second run into the same directory without --resume is refused by the sweep (nothing lost).
   const auto reuse = run_dualcap({"reproduce", "--grid", "cases.grid", "--variants", "baseline", "--engine", "direct",
@@ -159,6 +160,6 @@ TEST(ReproduceCommand, RefusesBadInputWithOneMessage) {
   EXPECT_EQ(jobs.exit_code, 2);
   const auto list = run_dualcap({"reproduce", "--list-variants"}, dir.path());
   EXPECT_EQ(list.exit_code, 0);
-  EXPECT_NE(list.out.find("target_dx_p10mm"), std::string::npos);
+  EXPECT_NE(list.out.find("target_dx_m10mm"), std::string::npos);
   EXPECT_FALSE(std::filesystem::exists(dir / "o"));
 }

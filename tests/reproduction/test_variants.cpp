@@ -2,6 +2,7 @@
 // would otherwise only show when the main job runs), names are unique, the baseline comes first.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 #include <stdexcept>
 
@@ -41,19 +42,42 @@ TEST(Variants, SelectionKeepsTheBaselineFirstAndRefusesUnknownNames) {
   const auto baseline = select_variants("baseline");
   ASSERT_EQ(baseline.size(), 1u);
   EXPECT_EQ(baseline[0].name, "table2");
-  // rest_speed is compared with target_dx_p10mm, which comes in before it.
-  const auto chosen = select_variants("rest_speed,link3_literal,rest_speed");
+  // only_hold is compared with earlier, which comes in before it.
+  const auto chosen = select_variants("only_hold,tip_d20mm,only_hold");
   ASSERT_EQ(chosen.size(), 4u);
   EXPECT_EQ(chosen[0].name, "table2");
-  EXPECT_EQ(chosen[1].name, "target_dx_p10mm");
-  EXPECT_EQ(chosen[2].name, "rest_speed");
-  EXPECT_EQ(chosen[3].name, "link3_literal");
+  EXPECT_EQ(chosen[1].name, "earlier");
+  EXPECT_EQ(chosen[2].name, "only_hold");
+  EXPECT_EQ(chosen[3].name, "tip_d20mm");
   try {
-    (void)select_variants("target_dx_p10mm,nonsense");
+    (void)select_variants("target_dx_m10mm,nonsense");
     ADD_FAILURE() << "accepted an unknown variant";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("\"nonsense\""), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("target_dx_p10mm"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("target_dx_m10mm"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Variants, TheAblationAddsOrRemovesOneChoiceEach) {
+  // only_X = earlier with X's settings dropped; without_X = X's earlier settings alone.
+  const auto named = [](const std::string& name) {
+    for (const Variant& v : paper_variants()) {
+      if (v.name == name) return v;
+    }
+    throw std::invalid_argument(name);
+  };
+  const Variant earlier = named("earlier");
+  for (const char* choice : {"hold", "impact_end", "rest_approach", "robot_grasp", "mirror", "one_hand_first"}) {
+    const Variant only = named(std::string("only_") + choice), without = named(std::string("without_") + choice);
+    EXPECT_EQ(only.reference, "earlier");
+    EXPECT_EQ(without.reference, "table2");
+    EXPECT_FALSE(without.assignments.empty()) << choice;
+    // earlier = only_X's settings + without_X's settings, in some order.
+    EXPECT_EQ(only.assignments.size() + without.assignments.size(), earlier.assignments.size()) << choice;
+    for (const std::string& a : without.assignments) {
+      EXPECT_TRUE(std::find(earlier.assignments.begin(), earlier.assignments.end(), a) != earlier.assignments.end());
+      EXPECT_TRUE(std::find(only.assignments.begin(), only.assignments.end(), a) == only.assignments.end()) << a;
+    }
   }
 }
 

@@ -162,36 +162,53 @@ TEST(RestingTarget, IsApproachedAtVh) {
   EXPECT_EQ(e.step(in).hand_velocity_command[1], Vec2::Zero());
 }
 
-TEST(Grasp, TheTargetsMotionOnTheRobotDecaysUntilItHolds) {
-  // Case 3 to its capture: through the grasp that holds, the target's speed and spin relative to
-  // the base fall (docs/MODEL.md §5.4).
-  const direct::Scenario s = direct::Scenario::paper(65.0, 7.0, 0.25);
+// The target's motion relative to the base through the grasp phase of a run.
+struct GraspTrace {
+  scenario::RunSummary summary;
+  std::vector<double> spin;  // |omega_t - omega_b| at each point of the first grasp, rad/s
+};
+GraspTrace grasp_from_a_double_touch(controller::GraspFrame frame) {
+  // Both hands reach the centred target in the same step (V_h 0.05 m/s): the grasp begins with
+  // the target spinning at 3 rad/s.
+  direct::Scenario s = direct::Scenario::paper(65.0, 7.0, 0.05);
+  s.initial.target_offset = Vec2::Zero();
+  s.control.grasp.frame = frame;
   scenario::RunOptions options;
-  options.rules.end_time = 30.0;
-  struct Point {
-    double time, speed, spin;
-  };
-  std::vector<Point> grasp;  // the points of the latest grasp
-  controller::Phase before = controller::Phase::approach;
-  const scenario::RunSummary r = scenario::run_direct(s, options, [&](const scenario::CapturePoint& p) {
-    if (p.phase == controller::Phase::grasp && before != controller::Phase::grasp) grasp.clear();
-    if (p.phase == controller::Phase::grasp || p.phase == controller::Phase::captured) {
-      const BodyState2 base{p.state.q.head<2>(), p.state.q[2], p.state.qdot.head<2>(), p.state.qdot[2]};
-      const controller::RelativeMotion m = controller::relative_motion(base, p.state.target());
-      grasp.push_back({p.signals.outcome.time, m.speed, std::abs(m.spin)});
+  options.rules.end_time = 4.0;
+  GraspTrace trace;
+  bool ended = false;
+  trace.summary = scenario::run_direct(s, options, [&](const scenario::CapturePoint& p) {
+    // The grasp's points and the first captured one.
+    if (ended) return;
+    if (p.phase != controller::Phase::grasp) {
+      ended = !trace.spin.empty();
+      if (p.phase != controller::Phase::captured || !ended) return;
     }
-    before = p.phase;
+    const BodyState2 base{p.state.q.head<2>(), p.state.q[2], p.state.qdot.head<2>(), p.state.qdot[2]};
+    trace.spin.push_back(std::abs(controller::relative_motion(base, p.state.target()).spin));
   });
-  ASSERT_EQ(r.verdict.outcome, scenario::Outcome::capture) << r.verdict.reason;
-  ASSERT_GE(grasp.size(), 250u);
-  EXPECT_GT(grasp.front().spin, 0.5);
-  EXPECT_LT(grasp.back().spin, 0.1);
-  EXPECT_LT(grasp.back().speed, 0.01);
-  // The spin falls over the grasp: each tenth below the tenth before it.
-  const std::size_t tenth = grasp.size() / 10;
-  for (std::size_t i = tenth; i + tenth <= grasp.size(); i += tenth) {
-    EXPECT_LT(grasp[i + tenth - 1].spin, grasp[i - 1].spin) << "at t = " << grasp[i].time;
+  return trace;
+}
+
+TEST(Grasp, TheTargetsSpinOnTheRobotDecaysUntilItHolds) {
+  // Closing in relative to the robot: the contacts' friction brakes the target's motion on the
+  // base, and the grasp is confirmed (docs/MODEL.md §5.4).
+  const GraspTrace t = grasp_from_a_double_touch(controller::GraspFrame::robot);
+  ASSERT_EQ(t.summary.verdict.outcome, scenario::Outcome::capture) << t.summary.verdict.reason;
+  ASSERT_GE(t.spin.size(), 250u);
+  EXPECT_GT(t.spin.front(), 2.9);
+  EXPECT_LT(t.spin.back(), 0.1);
+  const std::size_t quarter = t.spin.size() / 4;
+  for (std::size_t i = quarter; i + quarter <= t.spin.size(); i += quarter) {
+    EXPECT_LT(t.spin[i + quarter - 1], t.spin[i - 1]) << "quarter ending at point " << i + quarter;
   }
+}
+
+TEST(Grasp, MovingWithTheTargetEscortsItAway) {
+  // The earlier reading (the hands at the target's velocity plus the squeeze): nothing damps the
+  // target's motion on the robot, and the grasp does not hold.
+  const GraspTrace t = grasp_from_a_double_touch(controller::GraspFrame::target);
+  EXPECT_NE(t.summary.verdict.outcome, scenario::Outcome::capture);
 }
 
 TEST(MirrorSymmetry, SpinningTheTargetTheOtherWayMirrorsEveryRun) {

@@ -71,11 +71,12 @@ std::string without_wall_time(const std::string& table) {
 SweepSettings small_sweep(const std::filesystem::path& out, unsigned jobs, const std::string& grid) {
   SweepSettings s;
   s.out_dir = out;
-  // The earlier capture rule: the small grid's runs decide within 0.3 s (V_h = 0.25 captures at
-  // the first touch, 0.18 s), which keeps the sweep tests fast.
+  // The earlier capture rule at Table 2's midpoint: the small grid's runs decide within 0.3 s
+  // (V_h = 0.25 captures at the first touch of both hands, 0.18 s), which keeps the sweep tests fast.
   s.base.options.rules.end_time = kSmallEndTime;
   s.base.scenario.control.grasp.rule = controller::CaptureRule::simultaneous_touch;
-  s.assignments = {"run.end_time=0.3", "controller.capture.rule=0"};
+  s.base.scenario.initial.target_offset = Vec2::Zero();
+  s.assignments = {"run.end_time=0.3", "controller.capture.rule=0", "plant.init.target.dx=0"};
   s.design = std::make_shared<GridDesign>(parse_grid(grid, "small.grid"));
   s.engine = engine_factory(EngineKind::direct);
   s.jobs = jobs;

@@ -144,14 +144,14 @@ TEST(CaseCommand, WithoutPythonItSaysSoAndKeepsTheData) {
 TEST(SweepCommand, SweepsAGridShardsItAndMergesTheShards) {
   ScratchDir dir("sweep-cli");
   support::write_text(dir / "small.grid", support::kSmallGrid);
-  const auto full = run_dualcap({"sweep", "--grid", "small.grid", "--set", "run.end_time=0.3", "--set", "controller.capture.rule=0", "--jobs", "2", "--out", "full"},
+  const auto full = run_dualcap({"sweep", "--grid", "small.grid", "--set", "run.end_time=0.3", "--set", "controller.capture.rule=0", "--set", "plant.init.target.dx=0", "--jobs", "2", "--out", "full"},
                             dir.path());
   ASSERT_EQ(full.exit_code, 0) << full.err;
   EXPECT_NE(full.out.find("sweep: 8 of 8 runs in this invocation (0 failed)"), std::string::npos) << full.out;
   EXPECT_NE(full.err.find("sweep: done, 8 runs"), std::string::npos) << full.err;  // not a TTY: plain lines
   for (const char* shard : {"1/2", "2/2"}) {
     const std::string out = std::string("shard") + shard[0];
-    const auto r = run_dualcap({"sweep", "--grid", "small.grid", "--set", "run.end_time=0.3", "--set", "controller.capture.rule=0", "--shard", shard, "--out", out,
+    const auto r = run_dualcap({"sweep", "--grid", "small.grid", "--set", "run.end_time=0.3", "--set", "controller.capture.rule=0", "--set", "plant.init.target.dx=0", "--shard", shard, "--out", out,
                             "--progress", "none"},
                            dir.path());
     ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -164,7 +164,7 @@ TEST(SweepCommand, SweepsAGridShardsItAndMergesTheShards) {
   const auto missing = run_dualcap({"merge", "m.csv", "shard1/sweep.csv"}, dir.path());
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("4 of 8 runs missing from the shards: 1, 3, 5, 7"), std::string::npos) << missing.err;
-  const auto again = run_dualcap({"sweep", "--grid", "small.grid", "--set", "run.end_time=0.3", "--set", "controller.capture.rule=0", "--out", "full"}, dir.path());
+  const auto again = run_dualcap({"sweep", "--grid", "small.grid", "--set", "run.end_time=0.3", "--set", "controller.capture.rule=0", "--set", "plant.init.target.dx=0", "--out", "full"}, dir.path());
   EXPECT_EQ(again.exit_code, 2);
   EXPECT_NE(again.err.find("exists: --resume finishes that sweep"), std::string::npos) << again.err;
 

@@ -54,6 +54,7 @@ TEST(Sweep, EachRowIsTheOutcomeOfItsParametersRunAlone) {
     // The same point run here, through the lead's API directly.
     direct::Scenario s = direct::Scenario::paper(std::stod(f[1]), std::stod(f[2]), std::stod(f[3]));
     s.control.grasp.rule = controller::CaptureRule::simultaneous_touch;  // as the small sweep
+    s.initial.target_offset = Vec2::Zero();
     scenario::RunOptions options;
     options.rules.end_time = support::kSmallEndTime;
     const scenario::RunSummary expected = scenario::run_direct(s, options);
