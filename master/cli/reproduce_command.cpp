@@ -133,7 +133,7 @@ reproduction::ProbabilityMaps run_probability_maps(const Plan& plan, const sweep
   const fs::path dir = plan.out / "probability";
   reproduction::ProbabilityMaps maps;
   maps.per_cell = draws;
-  maps.draws = "target dx, dy uniform in +-1 mm and its spin uniform in 3 rad/s +-5 %";
+  maps.draws = reproduction::start_uncertainty_description();
   maps.directory = "probability";
   if (!report_only) {
     const sweep::SweepReport r = sweep::run_sweep(sweep_settings(

@@ -178,6 +178,36 @@ void discussion(std::string& out, const std::vector<VariantResult>& results) {
       "probability maps below give each cell's outcomes under the start's uncertainty.\n\n";
 }
 
+// How robust each statement is under the start's uncertainty: draw k of every cell (run ids
+// cell * per_cell + k) is one grid of the paper with its own start per cell, and each statement
+// is judged on each such grid.
+void robustness_table(std::string& out, const ProbabilityMaps& p) {
+  if (p.per_cell == 0) return;
+  std::vector<SweepResults> draws(p.per_cell);
+  for (const RunResult& r : p.results.runs) draws[r.run_id % p.per_cell].runs.push_back(r);
+  std::vector<std::array<int, 3>> verdicts;  // reproduced, partly, not reproduced per statement
+  std::vector<Finding> keys;
+  for (const SweepResults& d : draws) {
+    const std::vector<Finding> findings = evaluate_statements(d);
+    if (keys.empty()) {
+      keys = findings;
+      verdicts.assign(findings.size(), {0, 0, 0});
+    }
+    for (std::size_t i = 0; i < findings.size() && i < verdicts.size(); ++i) {
+      const Verdict v = findings[i].verdict;
+      verdicts[i][v == Verdict::reproduced ? 0 : v == Verdict::partly ? 1 : 2] += v != Verdict::not_evaluated;
+    }
+  }
+  out += format("How robust each statement is: draw k of every cell is one grid with its own start per cell; of the "
+                "%zu such grids, the statement is judged on each.\n\n",
+                p.per_cell);
+  out += "| statement | ✓ reproduced | ~ partly | ✗ not reproduced |\n|---|---|---|---|\n";
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    out += format("| %s | %d | %d | %d |\n", keys[i].key.c_str(), verdicts[i][0], verdicts[i][1], verdicts[i][2]);
+  }
+  out += "\n";
+}
+
 // Each cell's outcomes as probabilities, summarised per V_h; the maps are the figure.
 void probability_section(std::string& out, const ProbabilityMaps& p) {
   struct Cell {
@@ -193,9 +223,10 @@ void probability_section(std::string& out, const ProbabilityMaps& p) {
     c.escape += r.outcome == scenario::Outcome::escape;
   }
   out += "## Probability maps (the default reading)\n\n";
-  out += format("Each cell of the grid run %zu times with the start drawn from %s (`%s/sweep.csv`, %zu runs, %.0f s). "
+  const std::string took = p.wall_seconds > 0.0 ? format(", %.0f s", p.wall_seconds) : std::string();
+  out += format("Each cell of the grid run %zu times with the start drawn from %s (`%s/sweep.csv`, %zu runs%s). "
                 "Per-cell probabilities: `%s/probabilities.csv`; maps with a colour scale: `%s/probability_maps.png`.\n\n",
-                p.per_cell, p.draws.c_str(), p.directory.c_str(), p.results.runs.size(), p.wall_seconds,
+                p.per_cell, p.draws.c_str(), p.directory.c_str(), p.results.runs.size(), took.c_str(),
                 p.directory.c_str(), p.directory.c_str());
   out += "| V_h (m/s) | cells | mean P(capture) | mean P(base) | mean P(escape) | cells with P(capture) = 1 | cells with "
          "0 < P(capture) < 1 | cells whose draws disagree |\n|---|---|---|---|---|---|---|---|\n";
@@ -216,6 +247,7 @@ void probability_section(std::string& out, const ProbabilityMaps& p) {
                   row[2] / row[0], row[3] / row[0], row[4], row[5], row[6]);
   }
   out += "\n";
+  robustness_table(out, p);
 }
 
 }  // namespace

@@ -69,6 +69,7 @@ SweepResults read_sweep_results(const std::filesystem::path& table) {
     const std::string where = table.string() + ": run " + std::to_string(row.id);
     const std::vector<std::string> f = sweep::split_fields(row.line);
     RunResult r;
+    r.run_id = row.id;
     r.tracking_angle_deg = parse<double>(f[c.tracking_angle], "controller.control.tracking_angle", where);
     r.speed_ratio = parse<double>(f[c.speed_ratio], "controller.control.speed_ratio", where);
     r.approach_speed = parse<double>(f[c.approach_speed], "V_h", where);

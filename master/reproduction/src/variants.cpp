@@ -1,6 +1,7 @@
 #include "dualcap/reproduction/variants.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <stdexcept>
 
 namespace dualcap::reproduction {
@@ -120,6 +121,19 @@ std::vector<sweep::Distribution> start_uncertainty() {
       "plant.init.target.dy = uniform -0.001 0.001\n"
       "plant.init.target.omega = uniform 2.85 3.15\n",
       "the start's uncertainty");
+}
+
+std::string start_uncertainty_description() {
+  std::string text;
+  for (const sweep::Distribution& d : start_uncertainty()) {
+    char range[96];
+    const char* form = d.kind == sweep::DistributionKind::uniform ? " uniform in [%g, %g]"
+                       : d.kind == sweep::DistributionKind::normal ? " normal (mu %g, sigma %g)"
+                                                                    : " lognormal (mu %g, sigma %g)";
+    std::snprintf(range, sizeof range, form, d.a, d.b);
+    text += (text.empty() ? "" : ", ") + d.parameter->name + range;
+  }
+  return text;
 }
 
 }  // namespace dualcap::reproduction

@@ -14,6 +14,7 @@
 namespace dualcap::reproduction {
 
 struct RunResult {
+  std::size_t run_id = 0;           // the sweep's run id
   double tracking_angle_deg = 0.0;  // theta_h
   double speed_ratio = 0.0;         // K_h
   double approach_speed = 0.0;      // V_h, m/s

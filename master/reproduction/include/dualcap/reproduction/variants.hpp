@@ -33,5 +33,7 @@ struct Variant {
 // (the default reading's 10 mm, one hand first, its size uncertain), y within +-1 mm and its spin
 // within +-5 % of 3 rad/s (as master/sweep/examples/start_uncertainty.dist).
 [[nodiscard]] std::vector<sweep::Distribution> start_uncertainty();
+// The same in words, for the report ("plant.init.target.dx uniform in [0.008, 0.012], ...").
+[[nodiscard]] std::string start_uncertainty_description();
 
 }  // namespace dualcap::reproduction
