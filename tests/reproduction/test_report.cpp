@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "crafted_runs.hpp"
 #include "dualcap/reproduction/report.hpp"
 
 using namespace dualcap;
@@ -12,15 +13,9 @@ using scenario::Outcome;
 namespace {
 
 RunResult run(std::size_t id, double theta, double k, double v, Outcome outcome, double time) {
-  RunResult r;
+  RunResult r = crafted::run(theta, k, v, outcome, time, {3, 3},
+                             outcome == Outcome::capture ? scenario::Reason::grasp_held : scenario::Reason::end_time);
   r.run_id = id;
-  r.tracking_angle_deg = theta;
-  r.speed_ratio = k;
-  r.approach_speed = v;
-  r.outcome = outcome;
-  r.decided_time = time;
-  r.impacts = {3, 3};
-  r.reason_kind = outcome == Outcome::capture ? scenario::Reason::grasp_held : scenario::Reason::end_time;
   return r;
 }
 

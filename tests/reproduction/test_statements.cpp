@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "crafted_runs.hpp"
 #include "dualcap/reproduction/statements.hpp"
 
 using namespace dualcap;
@@ -12,19 +13,7 @@ using scenario::Outcome;
 
 namespace {
 
-RunResult run(double theta, double k, double v, Outcome outcome, double time = 1.0, std::array<int, 2> impacts = {2, 2},
-              scenario::Reason reason = scenario::Reason::none) {
-  RunResult r;
-  r.tracking_angle_deg = theta;
-  r.speed_ratio = k;
-  r.approach_speed = v;
-  r.outcome = outcome;
-  r.decided_time = time;
-  r.impacts = impacts;
-  r.reason_kind = reason;
-  r.reason = "(words for people: no code reads them)";
-  return r;
-}
+using crafted::run;
 
 const Finding& finding(const std::vector<Finding>& findings, const std::string& key) {
   for (const Finding& f : findings) {

@@ -121,6 +121,20 @@ TEST(FirstImpact, TheTargetsSpeedGrowsWithVh) {
   EXPECT_GT(speeds[2], 1.5 * speeds[1]);
 }
 
+TEST(FirstImpact, AnArmStoppedByItsServoHandsTheTargetMoreMomentumThanOneHeldAtOnce) {
+  // docs/MODEL.md §4, "Momentum at impact": the stiffness engages once the hand has stopped;
+  // engaged at the first contact it stops the hand within about 20 ms and the wrist spring
+  // barely compresses.
+  direct::Scenario s = direct::Scenario::paper(65.0, 7.0, 0.25);
+  const std::optional<Impact> servo = first_impact_of(s, 1, 2.0);
+  s.control.hold_engage_speed = 0.0;
+  const std::optional<Impact> at_once = first_impact_of(s, 1, 2.0);
+  ASSERT_TRUE(servo && at_once);
+  EXPECT_GT(servo->target_velocity_out.norm(), 0.04);
+  EXPECT_LT(at_once->target_velocity_out.norm(), 0.02);
+  EXPECT_LT(at_once->end - at_once->start, servo->end - servo->start);
+}
+
 TEST(FirstImpact, OneHandTouchesFirstAtEveryVhOfTheGrid) {
   for (const double v_h : {0.05, 0.1, 0.15, 0.2, 0.25, 0.3}) {
     const direct::Scenario s = direct::Scenario::paper(65.0, 7.0, v_h);

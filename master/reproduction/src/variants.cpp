@@ -73,6 +73,14 @@ std::vector<Variant> make_variants() {
        {"plant.target.inertia=0.03583"}, false, "table2"},
       {"disc_inertia", "the target's inertia of a uniform disc (0.01775 kg m2, docs/MODEL.md §1.5)",
        {"plant.target.inertia=0.01775"}, false, "table2"},
+      {"link3_literal", "Table 1's arm-2 link 3 as printed (0.06109 m, docs/MODEL.md §1.4)",
+       {"plant.arm2.link3.length=0.06109"}, false, "table2"},
+      {"link3_com_tip", "link 3's centre of mass at the tip-sphere centre (docs/MODEL.md §1.6)",
+       {"both_arms.link3.com_ratio=1"}, false, "table2"},
+      {"unclamped_normal", "Eq. (3) unclamped: the damper may pull while the bodies separate (docs/MODEL.md §3)",
+       {"contact.contact.normal_law=1"}, false, "table2"},
+      {"confluence_offset_rs", "the confluence point moved out by r_s: the hand arrives touching (docs/MODEL.md §4)",
+       {"controller.control.confluence_offset=0.1"}, false, "table2"},
   };
   v.insert(v.end(), more.begin(), more.end());
   return v;
