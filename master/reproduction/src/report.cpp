@@ -175,7 +175,21 @@ void discussion(std::string& out, const std::vector<VariantResult>& results) {
       count_of(results, "disc_inertia", &Tally::capture).c_str());
   out +=
       "4. **Repeated impacts are sensitive.** A cell's outcome can change with a millimetre of the start: the "
-      "probability maps below give each cell's outcomes under the start's uncertainty.\n\n";
+      "probability maps below give each cell's outcomes under the start's uncertainty.\n";
+  out += "5. **What the default does not reproduce, and which readings do.**\n";
+  for (std::size_t i = 0; i < base.findings.size(); ++i) {
+    const Finding& f = base.findings[i];
+    if (f.verdict == Verdict::reproduced || f.verdict == Verdict::not_evaluated) continue;
+    std::string by;
+    for (std::size_t k = 1; k < results.size(); ++k) {
+      if (i < results[k].findings.size() && results[k].findings[i].verdict == Verdict::reproduced) {
+        by += (by.empty() ? "`" : ", `") + results[k].variant.name + "`";
+      }
+    }
+    out += "   - " + f.key + " (" + to_string(f.verdict) + "): " + f.ours + "; reproduced by " +
+           (by.empty() ? std::string("no reading run") : by) + ".\n";
+  }
+  out += "\n";
 }
 
 // How robust each statement is under the start's uncertainty: draw k of every cell (run ids
