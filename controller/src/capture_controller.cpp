@@ -16,22 +16,22 @@
 // 46 ms), error 0.8 % after 0.25 s, 0.5 % steady (the P servo's lag behind the configuration-
 // dependent command).
 //
-// Held arms: the rate servo stops a moving arm (hold_engage_speed), then tau = G (phidot_d -
-// phidot) + K (phi_ref - phi), phi_ref latched when the hand has stopped and advanced by h phidot_d, the joint rates that keep the hand still in the inertial
-// frame (RMRC with a zero hand command, drift included). Holding in the inertial frame, not on
-// the joint angles alone: a hold on the joint angles ties the hand to the base, which turns when
-// the other arm tracks. Stability with the torque held over h: per joint mode of inertia lambda,
-// the sampled PD x'' = -(K x + G x') / lambda is stable exactly when K h / 2 < G and
-// G h / lambda < 2 (Jury's test on its 2x2 step matrix, whose determinant is
-// 1 - G h / lambda + K h^2 / (2 lambda)); the hold spends K h / 2 of the damping. K = 800 N m/rad
-// with G = 2 N m s/rad at h = 1 ms: K h / 2 = 0.4 (stable up to h = 5 ms). Scale at the tip:
-// an arm of reach about 0.35 m gives K / 0.35^2 ~ 6500 N/m in series with the wrist's 900 N/m,
-// so the wrist takes 88 % of the deflection and the rebound is the contact law's own (0.80-0.85
-// against the target's mass, tests/controller, HeldHand). The slowest joint mode (lambda 0.092
-// kg m^2) then rings at sqrt(K / lambda) = 93 rad/s with damping ratio G / (2 sqrt(K lambda)) =
-// 0.12: a hand stopped from V_h overshoots its latched point by about V_h / 93 rad/s (2.7 mm at
-// 0.25 m/s) within 17 ms. Torques stay far from the limit: an impact's peak force, below 20 N
-// at 0.3 m/s, needs about 7 N m.
+// Held arms: the rate servo stops a moving arm until its hand is slower than hold_engage_speed;
+// then tau = G (phidot_d - phidot) + K (phi_ref - phi), phi_ref latched there and advanced by
+// h phidot_d, the joint rates that keep the hand still in the inertial frame (RMRC with a zero
+// hand command, drift included). Holding in the inertial frame, not on the joint angles alone: a
+// hold on the joint angles ties the hand to the base, which turns when the other arm tracks.
+// Stability with the torque held over h: per joint mode of inertia lambda, the sampled PD
+// x'' = -(K x + G x') / lambda is stable exactly when K h / 2 < G and G h / lambda < 2 (Jury's
+// test on its 2x2 step matrix, whose determinant is 1 - G h / lambda + K h^2 / (2 lambda)); the
+// hold spends K h / 2 of the damping. K = 800 N m/rad with G = 2 N m s/rad at h = 1 ms:
+// K h / 2 = 0.4 (stable up to h = 5 ms). Scale at the tip: an arm of reach about 0.35 m gives
+// K / 0.35^2 ~ 6500 N/m in series with the wrist's 900 N/m, so the wrist takes 88 % of the
+// deflection and the rebound is the contact law's own (0.80 against 0.85 for the target's mass
+// alone; tests/scenario/test_capture_physics.cpp, HeldHand). The slowest joint mode (lambda 0.092
+// kg m^2) rings at sqrt(K / lambda) = 93 rad/s with damping ratio G / (2 sqrt(K lambda)) = 0.12;
+// engaged at 10 mm/s, the hand overshoots its latched point by about 0.1 mm. Torques stay far
+// from the limit: an impact's peak force, below 20 N at 0.3 m/s, needs about 7 N m.
 //
 // Singularities: the damping ramps on the effective manipulability (see the header), which also
 // catches singularities of the full J* created by the base coupling while both arms' blocks are
@@ -128,7 +128,10 @@ std::array<bool, 2> CaptureController::held_arms(const SequenceState& seq) const
 
 CaptureController::CaptureController(const plant::PlantParameters& plant,
                                      const ControllerParameters& params)
-    : model_(plant), params_(validated(params)), tracking_(params_.tracking), sequence_(params_.grasp, params_.impact) {
+    : model_(plant),
+      params_(validated(params)),
+      tracking_(params_.tracking),
+      sequence_(params_.grasp, params_.impact) {
   if (params_.rest_at_approach_speed) tracking_.rest_speed = params_.approach_speed;
 }
 
