@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "dualcap/controller/capture_controller.hpp"
 #include "dualcap/plant/state.hpp"
@@ -232,6 +233,47 @@ TEST(ControllerFmu, SequenceStateIsPartOfTheFmuState) {
   ASSERT_EQ(s.step(60 * kStep, kStep), fmi2OK);
   EXPECT_EQ(s.integer("phase"), 2);  // the restored sequence continues tracking
   EXPECT_EQ(s.integer("impacts1"), 1);
+  fmu.lib().FreeFMUstate(s.component(), &state);
+}
+
+TEST(ControllerFmu, TheHoldAndTheTouchesArePartOfTheFmuState) {
+  // Restored mid-run, the unit continues with the same torques bit for bit: the held arm's
+  // reference and engagement, the touches' times and the sequence all come back. Arm 1's touch
+  // outlasts the longest impact (a resting target), so its start time decides when arm 2 tracks.
+  const auto at = [](int k) {
+    ControllerInputs in = inputs(k);
+    in.in_contact = {k >= 30 && k < 400, false};
+    return in;
+  };
+  const LoadedFmu fmu(DUALCAP_CONTROLLER_FMU);
+  Slave s(fmu, "controller");
+  s.initialize();
+  for (int k = 0; k < 40; ++k) {  // into arm 1's contact: both arms held
+    set_inputs(s, at(k));
+    ASSERT_EQ(s.step(k * kStep, kStep), fmi2OK);
+  }
+  ASSERT_EQ(s.integer("phase"), 1);
+  fmi2FMUstate state = nullptr;
+  ASSERT_EQ(fmu.lib().GetFMUstate(s.component(), &state), fmi2OK);
+  const auto run_on = [&] {
+    std::vector<double> torques;
+    std::vector<int> phases;
+    for (int k = 40; k < 420; ++k) {  // the resting contact, arm 2 tracking, the contact's end
+      set_inputs(s, at(k));
+      EXPECT_EQ(s.step(k * kStep, kStep), fmi2OK);
+      phases.push_back(s.integer("phase"));
+      for (int a = 0; a < 2; ++a) {
+        for (int j = 0; j < 3; ++j) torques.push_back(s.real(joint(a, "tau", j)));
+      }
+    }
+    EXPECT_EQ(phases[279 - 40], 1);  // the impact lasts 0.25 s ...
+    EXPECT_EQ(phases[281 - 40], 2);  // ... then arm 2 tracks while the target rests on hand 1
+    return torques;
+  };
+  const std::vector<double> first = run_on();
+  ASSERT_EQ(fmu.lib().SetFMUstate(s.component(), state), fmi2OK);
+  const std::vector<double> again = run_on();
+  EXPECT_EQ(again, first);
   fmu.lib().FreeFMUstate(s.component(), &state);
 }
 
