@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -89,9 +90,11 @@ int case_main(std::span<const std::string_view> words) {
 
   const sweep::CaseReport report = sweep::run_case(settings);
   const auto& v = report.summary.verdict;
+  // The triple as run: --set may have changed the case's own.
+  const direct::Scenario& ran = settings.spec.scenario;
   std::printf("case %d (theta_h = %g deg, K_h = %g, V_h = %g m/s), engine %s: %s at t = %.3f s\n", paper->number,
-              paper->tracking_angle_deg, paper->speed_ratio, paper->approach_speed, engine.kind.c_str(),
-              scenario::to_string(v.outcome), v.time);
+              ran.control.tracking.tracking_angle * 180.0 / std::numbers::pi, ran.control.tracking.speed_ratio,
+              ran.initial.approach_speed, engine.kind.c_str(), scenario::to_string(v.outcome), v.time);
   std::printf("  %s; impacts %d + %d; final omega target %.4f, base %.4f rad/s; max normal force %.3g N\n",
               v.reason.c_str(), report.summary.impacts[0], report.summary.impacts[1], report.summary.final_target_spin,
               report.summary.final_base_spin, report.summary.max_normal_force);

@@ -234,6 +234,8 @@ int reproduce_main(std::span<const std::string_view> words) {
     plan.jobs = static_cast<unsigned>(*jobs);
   }
   if (!args.has("--report-only")) check_variant_steps(variants, *grid);
+  // Checked with the other options, before the first sweep runs.
+  const std::size_t draws = whole_number(args, "--draws", 1).value_or(16);
   plan.resume = args.has("--resume");
   plan.cases = !args.has("--no-cases");
   plan.figures = !args.has("--no-figures");
@@ -250,7 +252,6 @@ int reproduce_main(std::span<const std::string_view> words) {
                                                 : "the paper's grid (" + std::to_string(grid->size()) + " runs per sweep)",
                                       plan.jobs, std::nullopt};
   if (!args.has("--no-probability-maps")) {
-    const std::size_t draws = whole_number(args, "--draws", 1).value_or(16);
     context.probability = run_probability_maps(plan, *grid, draws, args.has("--report-only"), figures);
   }
   figures.finish_all();

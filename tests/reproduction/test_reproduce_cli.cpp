@@ -158,6 +158,10 @@ TEST(ReproduceCommand, RefusesBadInputWithOneMessage) {
   EXPECT_NE(missing.err.find("sweep.csv"), std::string::npos) << missing.err;
   const auto jobs = run_dualcap({"reproduce", "--jobs", "0", "--out", "o"}, dir.path());
   EXPECT_EQ(jobs.exit_code, 2);
+  // --draws is checked with the other options, before the first sweep runs.
+  const auto draws = run_dualcap({"reproduce", "--draws", "0", "--engine", "direct", "--out", "o"}, dir.path());
+  EXPECT_EQ(draws.exit_code, 2);
+  EXPECT_NE(draws.err.find("--draws: \"0\" is not a whole number >= 1"), std::string::npos) << draws.err;
   const auto list = run_dualcap({"reproduce", "--list-variants"}, dir.path());
   EXPECT_EQ(list.exit_code, 0);
   EXPECT_NE(list.out.find("target_dx_m10mm"), std::string::npos);

@@ -114,8 +114,10 @@ TEST(CaseCommand, SetChangesTheRunAndBadNamesAreRefusedWithTheList) {
   const auto r = run_dualcap({"case", "3", "--no-figures", "--set", "V_h=0.1", "--set", "run.end_time=0.3", "--set", "controller.capture.rule=0"},
                          dir.path());
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  // V_h = 0.1 m/s closes the 0.0452 m gap at 0.45 s: no capture by 0.3 s.
+  // V_h = 0.1 m/s closes hand 2's gap of 0.0352 m at 0.35 s: no capture by 0.3 s.
   EXPECT_NE(support::read_text(dir / "case3/summary.json").find("\"outcome\": \"escape\""), std::string::npos);
+  // The header gives the triple as run, not the case's own V_h of 0.25 m/s.
+  EXPECT_NE(r.out.find("case 3 (theta_h = 65 deg, K_h = 7, V_h = 0.1 m/s)"), std::string::npos) << r.out;
   EXPECT_FALSE(std::filesystem::exists(dir / "case3/snapshots.png"));
 
   const auto unknown = run_dualcap({"case", "3", "--set", "contact.contact.stifness=1"}, dir.path());
