@@ -58,7 +58,6 @@ const SequenceState& CaptureSequence::update(const SequenceInputs& in) {
   for (int k = 0; k < 2; ++k) {
     if (ended[static_cast<std::size_t>(k)]) state_.last_contact_arm = k;
   }
-  state_.was_in_contact = now;
 
   if (state_.phase == Phase::captured) return state_;  // terminal
 

@@ -311,7 +311,6 @@ void CaptureControllerUnit::capture_internal_state() {
   internal_.tracking_arm = s.tracking_arm;
   internal_.last_contact_arm = s.last_contact_arm;
   for (int k = 0; k < 2; ++k) {
-    internal_.was_in_contact[k] = s.was_in_contact[k] ? 1 : 0;
     internal_.impacts[k] = s.impacts[k];
   }
   internal_.grasp_holding = s.grasp.holding ? 1 : 0;
@@ -347,7 +346,6 @@ void CaptureControllerUnit::restore_internal_state() {
   s.tracking_arm = static_cast<int>(internal_.tracking_arm);
   s.last_contact_arm = static_cast<int>(internal_.last_contact_arm);
   for (int k = 0; k < 2; ++k) {
-    s.was_in_contact[k] = internal_.was_in_contact[k] != 0;
     s.impacts[k] = static_cast<int>(internal_.impacts[k]);
   }
   s.grasp = {internal_.grasp_holding != 0, internal_.grasp_since, internal_.grasp_confirmed != 0};

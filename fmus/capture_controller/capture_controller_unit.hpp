@@ -30,7 +30,7 @@ class CaptureControllerUnit final : public RobotUnit {
   struct Internal {  // controller::SequenceState without padding
     std::int64_t built = 0;
     std::int64_t phase = 0, tracking_arm = -1, last_contact_arm = -1;
-    std::array<std::int64_t, 2> was_in_contact{}, impacts{};
+    std::array<std::int64_t, 2> impacts{};
     std::int64_t grasp_holding = 0, grasp_confirmed = 0, failed_grasps = 0;
     double grasp_since = 0.0;
     std::array<std::int64_t, 2> touching{}, impact_over{};

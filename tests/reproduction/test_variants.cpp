@@ -67,8 +67,9 @@ TEST(Variants, TheAblationAddsOrRemovesOneChoiceEach) {
     throw std::invalid_argument(name);
   };
   const Variant earlier = named("earlier");
-  for (const char* choice : {"hold", "impact_end", "rest_approach", "robot_grasp", "mirror", "one_hand_first"}) {
-    const Variant only = named(std::string("only_") + choice), without = named(std::string("without_") + choice);
+  ASSERT_EQ(ablation_choices().size(), 6u);
+  for (const std::string& choice : ablation_choices()) {
+    const Variant only = named("only_" + choice), without = named("without_" + choice);
     EXPECT_EQ(only.reference, "earlier");
     EXPECT_EQ(without.reference, "table2");
     EXPECT_FALSE(without.assignments.empty()) << choice;

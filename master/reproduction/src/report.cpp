@@ -136,10 +136,10 @@ void ablation(std::string& out, const std::vector<VariantResult>& results) {
   out += "| none (`earlier`) / all (`" + base.variant.name + "`) | " + outcome_counts(earlier->tallies.total) + " | " +
          std::to_string(statements_held(*earlier)) + " | " + outcome_counts(base.tallies.total) + " | " +
          std::to_string(statements_held(base)) + " |\n";
-  for (const char* choice : {"hold", "impact_end", "rest_approach", "robot_grasp", "mirror", "one_hand_first"}) {
-    const VariantResult* alone = find(results, std::string("only_") + choice);
-    const VariantResult* without = find(results, std::string("without_") + choice);
-    out += std::string("| ") + choice + " | ";
+  for (const std::string& choice : ablation_choices()) {
+    const VariantResult* alone = find(results, "only_" + choice);
+    const VariantResult* without = find(results, "without_" + choice);
+    out += "| " + choice + " | ";
     out += alone ? outcome_counts(alone->tallies.total) + " | " + std::to_string(statements_held(*alone)) : "– | –";
     out += " | ";
     out += without ? outcome_counts(without->tallies.total) + " | " + std::to_string(statements_held(*without)) : "– | –";

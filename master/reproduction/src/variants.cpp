@@ -88,6 +88,15 @@ std::vector<Variant> make_variants() {
 
 }  // namespace
 
+const std::vector<std::string>& ablation_choices() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> all;
+    for (const Choice& c : kChoices) all.emplace_back(c.name);
+    return all;
+  }();
+  return names;
+}
+
 const std::vector<Variant>& paper_variants() {
   static const std::vector<Variant> variants = make_variants();  // immutable once built
   return variants;

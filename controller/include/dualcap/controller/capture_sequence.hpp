@@ -44,7 +44,6 @@ struct SequenceState {
   Phase phase = Phase::approach;
   int tracking_arm = -1;      // 0 or 1 while tracking, else -1
   int last_contact_arm = -1;  // arm whose impact ended most recently (-1: none yet)
-  std::array<bool, 2> was_in_contact{false, false};  // the raw flags of the previous point
   std::array<TouchState, 2> touch{};
   std::array<int, 2> impacts{0, 0};  // impacts per arm, once per debounced touch
   GraspState grasp;

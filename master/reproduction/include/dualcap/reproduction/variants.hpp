@@ -24,6 +24,10 @@ struct Variant {
 // The first is the baseline (Table 2 as printed, no assignments).
 [[nodiscard]] const std::vector<Variant>& paper_variants();
 
+// The choices of the default reading that the ablation adds to `earlier` (variant only_X) and
+// removes from the default (without_X), in the report's order.
+[[nodiscard]] const std::vector<std::string>& ablation_choices();
+
 // The variants named in a comma-separated list ("all": every one, "baseline": the first only);
 // the baseline is always included, first, and each variant's reference comes before it.
 // std::invalid_argument naming an unknown variant.
