@@ -42,7 +42,7 @@ void require_finite(const Sample& sample, double time) {
     const double value = sample.number(c);
     if (std::isfinite(value)) continue;
     throw std::runtime_error(model::in_quotes(sample.channels[c].name) + " is " + model::to_text(value) + " at t = " +
-                             model::to_text(time) + ": the run is stopped there (the rows before it are kept); " +
+                             model::to_text(time) + ": the run is stopped there; " +
                              "check the parameters and start values for values out of their physical range");
   }
 }

@@ -1,6 +1,7 @@
 #include "arguments.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 
 #include "dualcap/master/model/value_text.hpp"
@@ -39,6 +40,21 @@ std::optional<double> Arguments::number(std::string_view flag) const {
   }
   if (!parsed || !std::isfinite(*parsed)) {
     throw UsageError(std::string(flag) + ": \"" + *text + "\" is not a finite number");
+  }
+  return parsed;
+}
+
+std::optional<std::uint64_t> Arguments::whole_number(std::string_view flag, std::uint64_t minimum,
+                                                     std::uint64_t maximum) const {
+  const auto text = value(flag);
+  if (!text) return std::nullopt;
+  std::uint64_t parsed = 0;
+  const auto [end, error] = std::from_chars(text->data(), text->data() + text->size(), parsed);
+  if (text->empty() || error != std::errc() || end != text->data() + text->size() || parsed < minimum || parsed > maximum) {
+    const std::string bounds = maximum == std::numeric_limits<std::uint64_t>::max()
+                                   ? ">= " + std::to_string(minimum)
+                                   : "in " + std::to_string(minimum) + " .. " + std::to_string(maximum);
+    throw UsageError(std::string(flag) + ": \"" + *text + "\" is not a whole number " + bounds);
   }
   return parsed;
 }

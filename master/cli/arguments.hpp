@@ -3,6 +3,8 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
+#include <limits>
 #include <map>
 #include <optional>
 #include <span>
@@ -51,6 +53,9 @@ class Arguments {
   [[nodiscard]] std::span<const std::string> values(std::string_view flag) const;
   // The flag's value as a finite number; throws UsageError naming the flag and the text.
   [[nodiscard]] std::optional<double> number(std::string_view flag) const;
+  // The flag's value as a whole number in minimum .. maximum; throws UsageError stating the bounds.
+  [[nodiscard]] std::optional<std::uint64_t> whole_number(std::string_view flag, std::uint64_t minimum = 0,
+                                                          std::uint64_t maximum = std::numeric_limits<std::uint64_t>::max()) const;
 
  private:
   friend Arguments parse_arguments(const CommandSyntax&, std::span<const std::string_view>);

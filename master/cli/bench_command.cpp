@@ -120,10 +120,9 @@ int bench_main(std::span<const std::string_view> words) {
     std::fputs(help_text(kBenchSyntax).c_str(), stdout);
     return 0;
   }
-  const int repeat = static_cast<int>(args.number("--repeat").value_or(7));
+  const int repeat = static_cast<int>(args.whole_number("--repeat", 1, 1000).value_or(7));
   const double sim_time = args.number("--sim-time").value_or(20.0);
   const double step = args.number("--step").value_or(1e-3);
-  if (repeat < 1) throw UsageError("--repeat takes a whole number >= 1");
   if (!(sim_time > 0)) throw UsageError("--sim-time takes a time > 0");
   if (!(step > 0) || step > sim_time) throw UsageError("--step takes a time > 0 and <= --sim-time");
   std::set<std::string> warnings;

@@ -26,6 +26,7 @@ constexpr std::array kCaseFlags{
     Flag{"--run-on", "", Arity::Switch, "keep simulating to end_time once the outcome is decided (for the figures)"},
     kEngineFlag,
     kSystemFlag,
+    kStrictFlag,
     Flag{"--output-interval", "H", Arity::One, "time between trajectory rows in s, a multiple of the step (default 0.005; 0: every communication point)"},
     Flag{"--no-figures", "", Arity::Switch, "write the CSV and JSON only"},
     kForceFlag,

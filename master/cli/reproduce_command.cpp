@@ -34,6 +34,7 @@ constexpr std::array kReproduceFlags{
     Flag{"--jobs", "N", Arity::One, "worker threads per sweep (default: all cores)"},
     kEngineFlag,
     kSystemFlag,
+    kStrictFlag,
     Flag{"--grid", "FILE", Arity::One, "sweep this theta_h x K_h x V_h grid instead of the paper's 660 runs"},
     Flag{"--resume", "", Arity::Switch, "finish the sweeps already in DIR instead of refusing a used directory"},
     Flag{"--report-only", "", Arity::Switch, "run nothing: write REPRODUCTION.md from the sweep.csv files in DIR"},
@@ -229,17 +230,14 @@ int reproduce_main(std::span<const std::string_view> words) {
   const auto grid = std::make_shared<sweep::GridDesign>(grid_file ? sweep::read_grid_file(*grid_file) : sweep::paper_grid());
   plan.design = grid;
   require_outcome_axes(*grid, grid_file.value_or("the paper's grid"));
-  if (const auto jobs = whole_number(args, "--jobs", 1)) {
-    if (*jobs > 1024) throw UsageError("--jobs must be 1 .. 1024");
-    plan.jobs = static_cast<unsigned>(*jobs);
-  }
-  if (!args.has("--report-only")) check_variant_steps(variants, *grid);
-  // Checked with the other options, before the first sweep runs.
-  const std::size_t draws = whole_number(args, "--draws", 1).value_or(16);
+  if (const auto jobs = args.whole_number("--jobs", 1, 1024)) plan.jobs = static_cast<unsigned>(*jobs);
+  const std::size_t draws = args.whole_number("--draws", 1, sweep::kMaxRuns / grid->size()).value_or(16);
   plan.resume = args.has("--resume");
   plan.cases = !args.has("--no-cases");
   plan.figures = !args.has("--no-figures");
   plan.progress = progress_mode(args);
+  // Every option is checked above, before the first of the sweeps runs.
+  if (!args.has("--report-only")) check_variant_steps(variants, *grid);
 
   FigureQueue figures;
   std::vector<reproduction::VariantResult> results;

@@ -18,6 +18,8 @@ inline constexpr Flag kEngineFlag{"--engine", "KIND", Arity::One,
                                   "fmu (the three FMUs through the master, default) or direct (the libraries in-process)"};
 inline constexpr Flag kSystemFlag{"--system", "FILE", Arity::One,
                                   "the capture system for --engine fmu, .ssp or .ssd (default: this build's)"};
+inline constexpr Flag kStrictFlag{"--strict", "", Arity::Switch,
+                                  "--engine fmu: refuse a system input that no connection drives (default: a warning)"};
 inline constexpr Flag kListParametersFlag{"--list-parameters", "", Arity::Switch,
                                           "list the parameter names with unit, default and meaning, and exit"};
 
@@ -27,7 +29,8 @@ struct EngineChoice {
   std::string name;  // as reported in summaries: the kind, or "fmu FILE"
 };
 
-// --engine and --system; throws UsageError for an unknown engine or --system without fmu.
+// --engine, --system and --strict; throws UsageError for an unknown engine, or --system or
+// --strict without fmu.
 inline EngineChoice engine_choice(const Arguments& args) {
   const std::string engine = args.value("--engine").value_or("fmu");
   const auto kind = sweep::parse_engine_kind(engine);
@@ -36,6 +39,10 @@ inline EngineChoice engine_choice(const Arguments& args) {
   if (const auto system = args.value("--system")) {
     if (*kind != sweep::EngineKind::fmu) throw UsageError("--system goes with --engine fmu");
     options.system_file = *system;
+  }
+  if (args.has("--strict")) {
+    if (*kind != sweep::EngineKind::fmu) throw UsageError("--strict goes with --engine fmu (the system's connections)");
+    options.strict = true;
   }
   try {
     return {sweep::engine_factory(*kind, options), engine,

@@ -96,14 +96,7 @@ int simulate_main(std::span<const std::string_view> words) {
                   model.default_experiment.stop_time ? "the FMU's DefaultExperiment stopTime" : "start + 1, no stop time given");
 
   SingleFmuSimulation simulation(fmu, std::move(setup));
-  std::unique_ptr<CsvWriter> writer;
-  if (const auto output = args.value("--output")) {
-    writer = std::make_unique<CsvWriter>(std::filesystem::path(*output));
-  } else {
-    writer = std::make_unique<CsvWriter>(stdout);
-  }
-  Observer* observers[] = {writer.get()};
-  run(simulation, settings, observers);
+  run_writing_results(simulation, settings, args);
   return 0;
 }
 

@@ -76,6 +76,19 @@ void refuse_output_over_inputs(const Arguments& args, const std::string& file) {
                              "--output");
 }
 
+void run_writing_results(Simulation& simulation, const RunSettings& settings, const Arguments& args) {
+  const auto output = args.value("--output");
+  CsvWriter writer = output ? CsvWriter(std::filesystem::path(*output)) : CsvWriter(stdout);
+  Observer* observers[] = {&writer};
+  try {
+    run(simulation, settings, observers);
+  } catch (const std::exception& e) {
+    if (writer.failed_rows().empty()) throw;
+    throw std::runtime_error(std::string(e.what()) + "; the rows up to the failure are in " + writer.failed_rows().string() +
+                             ", and " + *output + " is left as it was");
+  }
+}
+
 std::optional<double> tolerance_flag(const Arguments& args) {
   const auto tolerance = args.number("--tolerance");
   if (tolerance && !(std::isfinite(*tolerance) && *tolerance > 0.0)) {
@@ -148,6 +161,9 @@ int simulate_system(const Arguments& args, const std::string& file, LoadOptions 
 
   const auto package = ssp::SystemPackage::open(file, options.limits, options.temp_parent);
   ssp::SystemStructure structure = package.structure();
+  if (const auto output = args.value("--output")) {
+    refuse_output_naming_input(*output, structure.files(), "--output");
+  }
   if (const auto parameters = args.value("--parameters")) {
     ssp::ParameterBinding binding;
     binding.source = *parameters;
@@ -176,14 +192,7 @@ int simulate_system(const Arguments& args, const std::string& file, LoadOptions 
 
   SystemSimulation simulation(system, std::move(setup));
   log_order(system, simulation, options.logger);
-  std::unique_ptr<CsvWriter> writer;
-  if (const auto output = args.value("--output")) {
-    writer = std::make_unique<CsvWriter>(std::filesystem::path(*output));
-  } else {
-    writer = std::make_unique<CsvWriter>(stdout);
-  }
-  Observer* observers[] = {writer.get()};
-  run(simulation, settings, observers);
+  run_writing_results(simulation, settings, args);
   if (simulation.refined_steps() > 0 && options.logger.enabled(LogLevel::Info)) {
     options.logger.log({LogLevel::Info, {}, {},
                         std::to_string(simulation.refined_steps()) + " communication steps refined into " +

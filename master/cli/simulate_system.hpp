@@ -27,6 +27,11 @@ std::optional<double> tolerance_flag(const Arguments& args);
 // --output must not name a file the run reads (the FMU or system, --input, --parameters).
 void refuse_output_over_inputs(const Arguments& args, const std::string& file);
 
+// Runs `simulation`, writing its results to --output (else standard output). A failed run
+// leaves --output as it was; its rows go to master::failed_run_name(--output), and the error
+// says so.
+void run_writing_results(master::Simulation& simulation, const master::RunSettings& settings, const Arguments& args);
+
 int simulate_system(const Arguments& args, const std::string& file, master::LoadOptions options);
 
 }  // namespace dualcap::cli

@@ -39,7 +39,15 @@ inline void check_step(const sweep::RunSpec& spec, bool force, std::set<std::str
 }
 
 // Every point of a design (a grid or Monte Carlo draws may vary step and end_time).
+// A design that varies neither is checked on its base alone (a design may have 10^8 points).
 inline void check_steps(const sweep::RunSpec& base, const sweep::Design& design, bool force, std::set<std::string>& warnings) {
+  const StepNames names;
+  bool varies_step = false;
+  for (const sweep::Parameter* p : design.parameters()) varies_step = varies_step || p->name == names.step || p->name == names.end;
+  if (!varies_step) {
+    check_step(base, force, warnings);
+    return;
+  }
   for (std::size_t id = 0; id < design.size(); ++id) {
     const sweep::RunSpec spec = sweep::run_spec(base, design, id);
     try {

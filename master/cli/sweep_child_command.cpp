@@ -20,7 +20,7 @@ namespace dualcap::cli {
 namespace {
 
 constexpr std::array kSweepChildFlags{
-    kGridFlag, kSweepSetFlag, kMonteCarloFlag, kPerCellFlag, kSeedFlag, kDistFlag, kEngineFlag, kSystemFlag,
+    kGridFlag, kSweepSetFlag, kMonteCarloFlag, kPerCellFlag, kSeedFlag, kDistFlag, kEngineFlag, kSystemFlag, kStrictFlag,
     Flag{"--parent-pid", "PID", Arity::One, "the sweep that started this child (it dies with it)"},
 };
 
@@ -49,7 +49,7 @@ int sweep_child_main(std::span<const std::string_view> words) {
     std::fputs(help_text(kSweepChildSyntax).c_str(), stdout);
     return 0;
   }
-  if (const auto parent = whole_number(args, "--parent-pid")) {
+  if (const auto parent = args.whole_number("--parent-pid")) {
     if (!sweep::bind_child_to_parent(static_cast<long>(*parent))) return 1;  // the sweep is gone
   }
   sweep::SweepSettings settings;

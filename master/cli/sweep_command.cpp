@@ -33,6 +33,7 @@ constexpr std::array kSweepFlags{
     kDistFlag,
     kEngineFlag,
     kSystemFlag,
+    kStrictFlag,
     Flag{"--isolate", "", Arity::Switch, "each run in its own child process: a crashing FMU fails only its run (status failed, the signal as error)"},
     Flag{"--child-timeout", "S", Arity::One, "with --isolate: kill a run's child after S seconds and record the run as failed"},
     kForceFlag,
@@ -83,17 +84,14 @@ int sweep_main(std::span<const std::string_view> words) {
   std::set<std::string> warnings;
   check_steps(settings.base, *settings.design, args.has("--force"), warnings);
   print_warnings("sweep", warnings);
-  if (const auto jobs = whole_number(args, "--jobs", 1)) {
-    if (*jobs > 1024) throw UsageError("--jobs must be 1 .. 1024");
-    settings.jobs = static_cast<unsigned>(*jobs);
-  }
+  if (const auto jobs = args.whole_number("--jobs", 1, 1024)) settings.jobs = static_cast<unsigned>(*jobs);
   settings.resume = args.has("--resume");
   if (const auto text = args.value("--shard")) {
     const auto shard = sweep::parse_shard(*text);
     if (!shard) throw std::invalid_argument("--shard: \"" + *text + "\" is not K/N with 1 <= K <= N");
     settings.shard = *shard;
   }
-  if (const auto max = whole_number(args, "--max-runs", 1)) settings.max_runs = *max;
+  if (const auto max = run_count(args, "--max-runs")) settings.max_runs = *max;
   settings.progress = progress_mode(args);
   if (args.has("--isolate")) {
     settings.isolation = isolation_settings(args);

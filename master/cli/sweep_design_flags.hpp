@@ -3,7 +3,6 @@
 // `dualcap sweep-child` that --isolate starts per run, so a child runs exactly its parent's point.
 #pragma once
 
-#include <charconv>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -41,22 +40,15 @@ inline sweep::ProgressMode progress_mode(const Arguments& args) {
   throw UsageError("--progress: \"" + mode + "\" is not auto, bar, lines or none");
 }
 
-// The flag's value as a whole number >= `minimum`; the message states the bound that applies.
-inline std::optional<std::uint64_t> whole_number(const Arguments& args, std::string_view flag, std::uint64_t minimum = 0) {
-  const auto text = args.value(flag);
-  if (!text) return std::nullopt;
-  std::uint64_t value = 0;
-  const auto [ptr, error] = std::from_chars(text->data(), text->data() + text->size(), value);
-  if (text->empty() || error != std::errc() || ptr != text->data() + text->size() || value < minimum) {
-    throw UsageError(std::string(flag) + ": \"" + *text + "\" is not a whole number >= " + std::to_string(minimum));
-  }
-  return value;
+// A count of runs: 1 .. sweep::kMaxRuns.
+inline std::optional<std::uint64_t> run_count(const Arguments& args, std::string_view flag) {
+  return args.whole_number(flag, 1, sweep::kMaxRuns);
 }
 
 // Fills the design, the base spec, the --set texts and the engine of `settings`.
 inline void read_sweep_design(const Arguments& args, sweep::SweepSettings& settings) {
-  const auto runs = whole_number(args, "--monte-carlo", 1);
-  const auto per_cell = whole_number(args, "--per-cell", 1);
+  const auto runs = run_count(args, "--monte-carlo");
+  const auto per_cell = run_count(args, "--per-cell");
   if (runs && per_cell) throw UsageError("--monte-carlo and --per-cell exclude each other");
   if (per_cell) {
     const auto dist = args.value("--dist");
@@ -64,13 +56,13 @@ inline void read_sweep_design(const Arguments& args, sweep::SweepSettings& setti
     const auto grid_file = args.value("--grid");
     settings.design = std::make_shared<sweep::PerCellDesign>(
         sweep::GridDesign(grid_file ? sweep::read_grid_file(*grid_file) : sweep::paper_grid()),
-        sweep::read_distribution_file(*dist), *per_cell, whole_number(args, "--seed").value_or(1));
+        sweep::read_distribution_file(*dist), *per_cell, args.whole_number("--seed").value_or(1));
   } else if (runs) {
     if (args.has("--grid")) throw UsageError("--grid and --monte-carlo exclude each other");
     const auto dist = args.value("--dist");
     if (!dist) throw UsageError("--monte-carlo needs --dist FILE");
     settings.design = std::make_shared<sweep::MonteCarloDesign>(sweep::read_distribution_file(*dist), *runs,
-                                                                whole_number(args, "--seed").value_or(1));
+                                                                args.whole_number("--seed").value_or(1));
   } else {
     if (args.has("--dist") || args.has("--seed")) throw UsageError("--dist and --seed go with --monte-carlo N or --per-cell N");
     const auto grid_file = args.value("--grid");
@@ -81,7 +73,10 @@ inline void read_sweep_design(const Arguments& args, sweep::SweepSettings& setti
   const auto assignments = sweep::parse_assignments(sets);
   for (const sweep::Assignment& a : assignments) {
     for (const sweep::Parameter* varied : settings.design->parameters()) {
-      if (varied == a.parameter) throw UsageError("--set " + a.parameter->name + ": the sweep varies it");
+      if (const auto variable = sweep::common_variable(*varied, *a.parameter)) {
+        throw UsageError("--set " + a.parameter->name + ": the sweep varies " +
+                         (varied == a.parameter ? std::string("it") : *variable + " (as " + varied->name + ")"));
+      }
     }
   }
   settings.assignments.assign(sets.begin(), sets.end());
@@ -101,6 +96,7 @@ inline std::vector<std::string> sweep_design_words(const Arguments& args) {
       words.push_back(*value);
     }
   }
+  if (args.has("--strict")) words.emplace_back("--strict");
   for (const std::string& set : args.values("--set")) {
     words.emplace_back("--set");
     words.push_back(set);

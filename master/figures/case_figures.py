@@ -131,7 +131,7 @@ def snapshots(tr, out, count):
     for ax in list(axes.flat)[len(instants):]:
         ax.set_visible(False)
     fig.suptitle(title_of(tr), fontsize=10)
-    fig.savefig(os.path.join(out, "snapshots.png"), dpi=110)
+    dp.save_figure(fig, os.path.join(out, "snapshots.png"), dpi=110)
     plt.close(fig)
 
 
@@ -164,7 +164,7 @@ def angular_velocity(tr, out):
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8, loc="best")
     ax.set_title(title_of(tr), fontsize=9)
-    fig.savefig(os.path.join(out, "angular_velocity.png"), dpi=110)
+    dp.save_figure(fig, os.path.join(out, "angular_velocity.png"), dpi=110)
     plt.close(fig)
 
 
@@ -196,8 +196,9 @@ def animation(tr, out, frames, fps):
             ax.draw_artist(a)
         images.append(Image.frombuffer("RGBA", size, fig.canvas.buffer_rgba(), "raw", "RGBA", 0, 1).copy())
     plt.close(fig)
-    images[0].save(os.path.join(out, "animation.gif"), save_all=True, append_images=images[1:],
-                   duration=int(1000 / fps), loop=0)
+    dp.save_atomically(os.path.join(out, "animation.gif"),
+                       lambda temporary: images[0].save(temporary, save_all=True, append_images=images[1:],
+                                                        duration=int(1000 / fps), loop=0))
 
 
 def main():

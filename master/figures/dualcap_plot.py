@@ -1,9 +1,16 @@
 """Shared pieces of the dualcap figure scripts: the paper's outcome colours, CSV/JSON reading,
-and the matplotlib check (exit status 3 tells `dualcap` that matplotlib is missing)."""
+the matplotlib check (exit status 3 tells `dualcap` that matplotlib is missing) and the writing
+of every output file whole or not at all."""
 
 import csv
 import json
+import os
+import signal
 import sys
+import tempfile
+
+# SIGTERM as SystemExit, so that an ended script still removes its temporary file (save_atomically).
+signal.signal(signal.SIGTERM, lambda number, frame: sys.exit(128 + number))
 
 # Figs. 12-17 of the paper: green capture, red collision with the base, orange getting away.
 OUTCOME_COLOURS = {
@@ -34,6 +41,40 @@ def require_matplotlib():
               "python3-matplotlib", file=sys.stderr)
         sys.exit(MATPLOTLIB_MISSING)
     return matplotlib
+
+
+def save_atomically(path, write):
+    """Calls write(temporary) on a temporary file beside `path` (same extension, so that savefig
+    and PIL choose the format by it) and renames it over `path`: a figure or table appears whole,
+    or an earlier one is left as it was."""
+    directory, name = os.path.split(path)
+    handle, temporary = tempfile.mkstemp(prefix=f".{name}.part", suffix=os.path.splitext(name)[1], dir=directory or ".")
+    os.close(handle)
+    try:
+        write(temporary)
+        os.chmod(temporary, 0o666 & ~current_umask())
+        os.replace(temporary, path)
+    except BaseException:
+        if os.path.exists(temporary):
+            os.unlink(temporary)
+        raise
+
+
+def save_figure(fig, path, **options):
+    save_atomically(path, lambda temporary: fig.savefig(temporary, **options))
+
+
+def save_text(path, text):
+    def write(temporary):
+        with open(temporary, "w", newline="") as f:
+            f.write(text)
+    save_atomically(path, write)
+
+
+def current_umask():
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
 
 
 def read_csv(path):

@@ -93,8 +93,7 @@ def main():
             report += counts_table(rows, key, title, label)
 
     if THETA not in parameters or GAIN not in parameters:
-        with open(os.path.join(out, "outcome_counts.md"), "w") as f:
-            f.write("\n".join(report))
+        dp.save_text(os.path.join(out, "outcome_counts.md"), "\n".join(report))
         print(f"outcome maps: not drawn ({args.sweep_csv} does not vary {THETA} and {GAIN}); "
               f"counts in {os.path.join(out, 'outcome_counts.md')}")
         return 0
@@ -121,7 +120,7 @@ def main():
             draw_map(ax, subset, thetas, gains, f"{title}\n{totals_line(subset)}")
             fig.legend(handles=legend_handles(), loc="lower center", ncol=2, fontsize=8, bbox_to_anchor=(0.5, -0.12))
             name = f"outcome_map_V{v:g}{suffix}.png" if v is not None else f"outcome_map{suffix}.png"
-            fig.savefig(os.path.join(out, name), dpi=120, bbox_inches="tight")
+            dp.save_figure(fig, os.path.join(out, name), dpi=120, bbox_inches="tight")
             plt.close(fig)
             written.append(name)
 
@@ -137,12 +136,11 @@ def main():
         fig.suptitle("Outcome over $\\theta_h \\times K_h$" + (f" ({note})" if note else ""))
         fig.legend(handles=legend_handles(), loc="lower center", ncol=4, fontsize=9, bbox_to_anchor=(0.5, -0.04))
         name = f"outcome_maps{suffix}.png"
-        fig.savefig(os.path.join(out, name), dpi=120, bbox_inches="tight")
+        dp.save_figure(fig, os.path.join(out, name), dpi=120, bbox_inches="tight")
         plt.close(fig)
         written.append(name)
 
-    with open(os.path.join(out, "outcome_counts.md"), "w") as f:
-        f.write("\n".join(report))
+    dp.save_text(os.path.join(out, "outcome_counts.md"), "\n".join(report))
     print(f"outcome maps: {len(written)} figures in {out} ({', '.join(written[-1:])} combines them); "
           f"counts in outcome_counts.md")
     return 0

@@ -30,6 +30,10 @@ def cells_of(rows):
 
 
 def write_table(cells, path):
+    dp.save_atomically(path, lambda temporary: write_table_to(cells, temporary))
+
+
+def write_table_to(cells, path):
     with open(path, "w", newline="") as f:
         w = csv.writer(f, lineterminator="\n")
         w.writerow([THETA, GAIN, SPEED, "draws"] + [f"p_{o}" for o in SHOWN] + ["failed"])
@@ -87,7 +91,7 @@ def main():
     fig.suptitle("Outcome probability per cell over " + "/".join(str(d) for d in sorted(draws)) +
                  " draws of the start's uncertainty")
     name = os.path.join(out, "probability_maps.png")
-    fig.savefig(name, dpi=110, bbox_inches="tight")
+    dp.save_figure(fig, name, dpi=110, bbox_inches="tight")
     plt.close(fig)
     print(f"probability maps: {name}; per-cell probabilities in {os.path.join(out, 'probabilities.csv')}")
     return 0

@@ -27,18 +27,50 @@ mode_t current_umask() {
   return 022;
 }
 
+// The file a name stands for once its symbolic links are followed, also when the last link
+// dangles (the file it names is then created); links that loop are left to the open to refuse.
+std::filesystem::path follow_links(const std::filesystem::path& name) {
+  std::error_code error;
+  if (std::filesystem::exists(name, error)) {
+    const auto real = std::filesystem::canonical(name, error);
+    return error ? name : real;
+  }
+  std::filesystem::path current = name;
+  for (int hop = 0; hop < 40 && std::filesystem::is_symlink(current, error); ++hop) {
+    const auto next = std::filesystem::read_symlink(current, error);
+    if (error) break;
+    current = next.is_absolute() ? next : current.parent_path() / next;
+  }
+  return current;
+}
+
 }  // namespace
 
 AtomicFile::AtomicFile(std::filesystem::path target) : target_(std::move(target)) {
   if (target_.empty()) throw std::runtime_error("cannot write a file without a name");
   std::error_code error;
-  if (std::filesystem::is_directory(target_, error)) {
+  const auto status = std::filesystem::status(target_, error);
+  if (std::filesystem::is_directory(status)) {
     throw std::runtime_error("cannot write " + target_.string() + ": it is a directory");
   }
-  const std::filesystem::path directory = std::filesystem::absolute(target_, error).parent_path();
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+    // A device, a FIFO, a terminal: replacing it would destroy it (and a FIFO's reader would
+    // never see the content), so it is written in place.
+    const int fd = open(target_.c_str(), O_WRONLY | O_CLOEXEC | O_NOCTTY);
+    if (fd < 0) throw std::runtime_error("cannot write " + target_.string() + ": " + reason(errno));
+    stream_.reset(fdopen(fd, "w"));
+    if (!stream_) {
+      const int e = errno;
+      ::close(fd);
+      throw std::runtime_error("cannot write " + target_.string() + ": " + reason(e));
+    }
+    return;
+  }
+  resolved_ = follow_links(target_);
+  const std::filesystem::path directory = std::filesystem::absolute(resolved_, error).parent_path();
   // Appended piece by piece (GCC 12 warns falsely on "." + std::string at -O2: PR 105329).
   std::string hidden_name = ".";
-  hidden_name += target_.filename().string();
+  hidden_name += resolved_.filename().string();
   hidden_name += ".partXXXXXX";
   const std::string pattern = (directory / hidden_name).string();
   std::vector<char> name(pattern.begin(), pattern.end());
@@ -52,7 +84,7 @@ AtomicFile::AtomicFile(std::filesystem::path target) : target_(std::move(target)
   stream_.reset(fdopen(fd, "w"));
   if (!stream_) {
     const int e = errno;
-    close(fd);
+    ::close(fd);
     unlink(temporary_.c_str());
     throw std::runtime_error("cannot create " + target_.string() + ": " + reason(e));
   }
@@ -66,7 +98,7 @@ AtomicFile::~AtomicFile() {
 }
 
 void AtomicFile::write(std::string_view text) {
-  if (!stream_) throw std::logic_error("AtomicFile::write after commit");
+  if (!stream_) throw std::logic_error("AtomicFile::write after close");
   if (std::fwrite(text.data(), 1, text.size(), stream_.get()) != text.size()) {
     throw std::runtime_error("cannot write " + target_.string() + ": " + reason(errno));
   }
@@ -78,18 +110,42 @@ void AtomicFile::check() const {
   }
 }
 
-void AtomicFile::commit() {
-  if (!stream_) throw std::logic_error("AtomicFile committed twice");
+void AtomicFile::close() {
+  if (!stream_) return;
   std::FILE* file = stream_.get();
-  const bool written = std::fflush(file) == 0 && std::ferror(file) == 0 && fsync(fileno(file)) == 0;
+  bool written = std::fflush(file) == 0 && std::ferror(file) == 0;
+  // A device or FIFO cannot be synced (EINVAL), and has nothing to sync.
+  if (written && !direct()) written = fsync(fileno(file)) == 0;
   const int write_error = errno;
   const bool closed = std::fclose(stream_.release()) == 0;
   if (!written || !closed) throw std::runtime_error("cannot write " + target_.string() + ": " + reason(write_error));
-  if (std::rename(temporary_.c_str(), target_.c_str()) != 0) {
-    throw std::runtime_error("cannot write " + target_.string() + ": " + reason(errno));
+}
+
+void AtomicFile::commit() { put_in_place(resolved_); }
+
+std::filesystem::path AtomicFile::commit_failed_run() {
+  // Beside the name the caller gave, unless that is a link: then beside the file it names.
+  const bool link = std::filesystem::is_symlink(target_);
+  const std::filesystem::path kept = direct() ? std::filesystem::path() : failed_run_name(link ? resolved_ : target_);
+  put_in_place(kept);
+  return kept;
+}
+
+void AtomicFile::put_in_place(const std::filesystem::path& name) {
+  if (committed_) throw std::logic_error("AtomicFile committed twice");
+  close();
+  if (!direct() && std::rename(temporary_.c_str(), name.c_str()) != 0) {
+    throw std::runtime_error("cannot write " + name.string() + ": " + reason(errno));
   }
   committed_ = true;
   cleanup_.reset();
+}
+
+std::filesystem::path failed_run_name(const std::filesystem::path& output) {
+  std::filesystem::path name = output.stem();
+  name += ".failed";
+  name += output.extension();
+  return output.parent_path() / name;
 }
 
 void write_file_atomically(const std::filesystem::path& target, std::string_view content) {
@@ -108,7 +164,7 @@ bool same_file(const std::filesystem::path& a, const std::filesystem::path& b) {
   return !error && left == right;
 }
 
-void refuse_output_naming_input(const std::filesystem::path& output, std::initializer_list<std::filesystem::path> inputs,
+void refuse_output_naming_input(const std::filesystem::path& output, std::span<const std::filesystem::path> inputs,
                                 std::string_view what) {
   for (const auto& input : inputs) {
     if (input.empty()) continue;

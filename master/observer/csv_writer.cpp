@@ -79,9 +79,14 @@ void CsvWriter::on_step(double time, const Sample& sample) {
   check_written();  // e.g. EPIPE from a closed reader (SIGPIPE ignored): stop the run now
 }
 
-void CsvWriter::on_end(double, RunEnd) {
+void CsvWriter::on_end(double, RunEnd how) {
   if (owned_) {
-    if (started_ && !owned_->committed()) owned_->commit();
+    if (!started_ || owned_->committed()) return;
+    if (how == RunEnd::Failed) {
+      failed_rows_ = owned_->commit_failed_run();
+    } else {
+      owned_->commit();
+    }
     return;
   }
   if (std::fflush(out_) != 0 || std::ferror(out_) != 0) {

@@ -35,6 +35,21 @@ const Component* SystemStructure::find_component(std::string_view component) con
   return nullptr;
 }
 
+std::vector<std::filesystem::path> SystemStructure::files() const {
+  std::vector<std::filesystem::path> read;
+  const auto add_sets = [&read](const std::vector<ParameterBinding>& bindings) {
+    for (const ParameterBinding& b : bindings) {
+      if (!b.file.empty()) read.push_back(b.file);
+    }
+  };
+  for (const Component& c : components) {
+    read.push_back(c.fmu);
+    add_sets(c.bindings);
+  }
+  add_sets(bindings);
+  return read;
+}
+
 const Unit* SystemStructure::find_unit(std::string_view unit) const {
   for (const auto& u : units) {
     if (u.name == unit) return &u;
@@ -297,6 +312,7 @@ std::vector<ParameterBinding> SsdParser::parse_bindings(const XMLElement& bindin
     } else if (!binding.source.empty()) {
       const auto [file, label] = resolve(*b, binding.source, "ssd:ParameterBinding");
       binding.values = read_parameter_set(file, label);
+      binding.file = file;
     } else {
       reader_.fail(*b, "ssd:ParameterBinding has neither a source nor inline ssd:ParameterValues");
     }

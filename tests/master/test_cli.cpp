@@ -186,7 +186,9 @@ TEST_F(Cli, ADiscardedStepEndsTheRunWithExit1AndKeepsTheResultsSoFar) {
   EXPECT_EQ(result.exit_code, 1);
   EXPECT_NE(result.err.find("dualcap simulate: error: instance \"discard\": fmi2DoStep(t=0.5, h="), std::string::npos) << result.err;
   EXPECT_NE(result.err.find("returned fmi2Discard: \"cannot step past t_discard = 0.5"), std::string::npos) << result.err;
-  const auto rows = lines(testing::read_text(out));
+  // The rows up to the failure, beside the output (which a failed run never replaces).
+  EXPECT_FALSE(std::filesystem::exists(out));
+  const auto rows = lines(testing::read_text(work("discard.failed.csv")));
   ASSERT_EQ(rows.size(), 7u);  // header + 0, 0.1, ..., 0.5
   EXPECT_EQ(cells(rows.back())[0], "0.5");
 }

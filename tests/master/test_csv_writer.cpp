@@ -84,7 +84,7 @@ TEST(CsvWriter, ARunThatNeverStartedLeavesTheOldFile) {
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(scratch.path()), {}), 1) << scratch.listing();
 }
 
-TEST(CsvWriter, AFailedRunKeepsItsRowsSoFar) {
+TEST(CsvWriter, AFailedRunKeepsItsRowsBesideAndLeavesTheFile) {
   testing::ScratchDir scratch("csv");
   const auto file = scratch.path() / "out.csv";
   testing::write_text(file, "precious\n");
@@ -96,8 +96,10 @@ TEST(CsvWriter, AFailedRunKeepsItsRowsSoFar) {
     writer.on_step(0.0, Sample{channels, value, {}});
     EXPECT_EQ(testing::read_text(file), "precious\n");  // not yet
     writer.on_end(0.0, RunEnd::Failed);
+    EXPECT_EQ(writer.failed_rows(), scratch.path() / "out.failed.csv");
   }
-  EXPECT_EQ(testing::read_text(file), "\"time\",\"x\"\n0,1.5\n");
+  EXPECT_EQ(testing::read_text(file), "precious\n");
+  EXPECT_EQ(testing::read_text(scratch.path() / "out.failed.csv"), "\"time\",\"x\"\n0,1.5\n");
 }
 
 }  // namespace

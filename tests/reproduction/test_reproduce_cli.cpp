@@ -161,7 +161,7 @@ TEST(ReproduceCommand, RefusesBadInputWithOneMessage) {
   // --draws is checked with the other options, before the first sweep runs.
   const auto draws = run_dualcap({"reproduce", "--draws", "0", "--engine", "direct", "--out", "o"}, dir.path());
   EXPECT_EQ(draws.exit_code, 2);
-  EXPECT_NE(draws.err.find("--draws: \"0\" is not a whole number >= 1"), std::string::npos) << draws.err;
+  EXPECT_NE(draws.err.find("--draws: \"0\" is not a whole number in 1 .. 151515"), std::string::npos) << draws.err;
   const auto list = run_dualcap({"reproduce", "--list-variants"}, dir.path());
   EXPECT_EQ(list.exit_code, 0);
   EXPECT_NE(list.out.find("target_dx_m10mm"), std::string::npos);

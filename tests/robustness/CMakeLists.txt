@@ -76,7 +76,7 @@ target_compile_definitions(robustness_sweep_isolation PRIVATE
 # results and the messages that misled.
 dualcap_add_test(robustness_edges
   SOURCES ${_master_tests}/support/scratch_dir.cpp edges/edge_support.cpp edges/test_output_preservation.cpp
-          edges/test_signals.cpp edges/test_run_checks.cpp
+          edges/test_signals.cpp edges/test_run_checks.cpp edges/test_option_checks.cpp
   LIBS dualcap::master)
 target_include_directories(robustness_edges PRIVATE ${_master_tests})
 add_dependencies(robustness_edges dualcap capture_ssp DualArmPlant_fmu test_fmu_dahlquist_package test_fmu_feedthrough_package)

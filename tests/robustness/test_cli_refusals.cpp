@@ -132,8 +132,10 @@ TEST_F(CliRefusals, AnIntegratorFailureEndsTheRunWithOneMessageAndExit1) {
   EXPECT_NE(result.err.find("; last successful time "), std::string::npos) << result.err;
   // The error line, and the FMU's own discard message as the master logs it when it arrives.
   EXPECT_LE(std::count(result.err.begin(), result.err.end(), '\n'), 2) << result.err;
-  // The rows before the failure are kept: the header and the initial point.
-  const auto rows = master::testing::read_text(out);
+  // The rows before the failure are kept beside the output: the header and the initial point.
+  EXPECT_NE(result.err.find("the rows up to the failure are in " + (work_.path() / "plant.failed.csv").string()), std::string::npos)
+      << result.err;
+  const auto rows = master::testing::read_text(work_.path() / "plant.failed.csv");
   EXPECT_EQ(std::count(rows.begin(), rows.end(), '\n'), 2) << rows;
 }
 

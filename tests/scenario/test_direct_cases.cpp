@@ -97,6 +97,6 @@ TEST(DirectCase3, ASignalThatIsNotFiniteEndsTheRunNamingItAndTheTime) {
   } catch (const std::runtime_error& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("\" is inf at t = "), std::string::npos) << what;
-    EXPECT_NE(what.find("the rows before it are kept"), std::string::npos) << what;
+    EXPECT_NE(what.find("the run is stopped there"), std::string::npos) << what;
   }
 }

@@ -53,7 +53,7 @@ TEST(Trajectory, DrawingPointsAreTheForwardKinematicsOfTheStatesColumns) {
   TrajectoryCsv csv(dir / "t.csv", 0.01);
   DirectEngine engine;
   const auto summary = engine.run(spec, &csv);
-  csv.finish();
+  csv.commit();
   auto c = read_columns(dir / "t.csv");
   ASSERT_EQ(c["time"].size(), 101u);  // 0, 0.01, ..., 1.0
   EXPECT_EQ(c["time"].back(), summary.end_time);
@@ -120,7 +120,7 @@ TEST(Trajectory, TheLastPointIsWrittenEvenOffTheOutputGrid) {
   TrajectoryCsv csv(dir / "t.csv", 0.05);
   DirectEngine engine;
   const auto summary = engine.run(spec, &csv);
-  csv.finish();
+  csv.commit();
   auto c = read_columns(dir / "t.csv");
   EXPECT_EQ(c["time"], (std::vector<double>{0, 0.05, 0.1, 0.15, summary.end_time}));
   EXPECT_EQ(csv.rows_written(), 5);

@@ -12,11 +12,7 @@
 #include "text.hpp"
 
 namespace dualcap::sweep {
-namespace {
-
 using master::write_file_atomically;
-
-}  // namespace
 
 std::string case_manifest(const CaseSettings& s) {
   std::string j = "{\n";
@@ -39,11 +35,21 @@ std::string case_manifest(const CaseSettings& s) {
   return j + "  }\n}\n";
 }
 
+namespace {
+
+// A successful run's files are all of the folder's: the figures of an earlier run (drawn again
+// from the new files afterwards) and an earlier failed run's files would mix two runs.
+void remove_earlier_run_files(const std::filesystem::path& dir) {
+  for (const char* name : kCaseFigureFiles) std::filesystem::remove(dir / name);
+  for (const char* name : kCaseFiles) std::filesystem::remove(master::failed_run_name(dir / name));
+}
+
+}  // namespace
+
 CaseReport run_case(const CaseSettings& s) {
   if (!s.engine) throw std::invalid_argument("case: no engine");
   // Everything that can be checked before a file is touched: the spec, the output interval, the
-  // engine (a bad --system). Every file is written atomically (master::AtomicFile), so a refused
-  // or interrupted case leaves an earlier case's files in DIR as they were.
+  // engine (a bad --system).
   s.spec.validate();
   if (s.output_interval > 0.0) {
     master::check_output_interval(s.output_interval, s.spec.scenario.communication_step, "output interval");
@@ -51,26 +57,35 @@ CaseReport run_case(const CaseSettings& s) {
   const auto engine = s.engine();
   std::filesystem::create_directories(s.out_dir);
   CaseReport report;
-  report.trajectory = s.out_dir / "trajectory.csv";
-  report.summary_json = s.out_dir / "summary.json";
-  report.case_json = s.out_dir / "case.json";
+  report.trajectory = s.out_dir / kCaseFiles[0];
+  report.summary_json = s.out_dir / kCaseFiles[1];
+  report.case_json = s.out_dir / kCaseFiles[2];
 
+  // The folder changes as one unit: the files of this run replace those of the last one only
+  // once all of them are written; until then (a refusal, a failure, a signal) it is left as it
+  // was. A run that fails along the way keeps its trajectory up to the failure beside them.
   TrajectoryCsv trajectory(report.trajectory, s.output_interval);
   try {
     report.summary = engine->run(s.spec, &trajectory);
-  } catch (...) {
-    // A run that failed along the way keeps what was simulated up to the failure; one refused
-    // before its first point (the engine's own checks) writes nothing.
-    if (trajectory.rows_written() > 0) {
-      trajectory.finish();
-      write_file_atomically(report.case_json, case_manifest(s));
-    }
-    throw;
+  } catch (const std::exception& e) {
+    if (trajectory.rows_written() == 0) throw;  // refused before its first point: nothing to keep
+    const auto rows = trajectory.commit_failed_run();
+    write_file_atomically(master::failed_run_name(report.case_json), case_manifest(s));
+    throw std::runtime_error(std::string(e.what()) + "; the trajectory up to the failure is in " + rows.string() +
+                             ", and the earlier results in " + s.out_dir.string() + " are left as they were");
   }
+  master::AtomicFile case_file(report.case_json);
+  case_file.write(case_manifest(s));
+  master::AtomicFile summary_file(report.summary_json);
+  summary_file.write(scenario::to_json(report.summary));
   trajectory.finish();
+  case_file.close();
+  summary_file.close();
+  trajectory.commit();
+  case_file.commit();
+  summary_file.commit();
+  remove_earlier_run_files(s.out_dir);
   report.trajectory_rows = trajectory.rows_written();
-  write_file_atomically(report.case_json, case_manifest(s));
-  write_file_atomically(report.summary_json, scenario::to_json(report.summary));
   return report;
 }
 

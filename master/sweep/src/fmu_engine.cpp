@@ -53,9 +53,11 @@ struct FmuEngine::Loaded {
   master::System system;
 };
 
-FmuEngine::FmuEngine(const std::filesystem::path& system_file) {
+FmuEngine::FmuEngine(const std::filesystem::path& system_file, bool strict) {
   auto package = master::ssp::SystemPackage::open(system_file);
-  auto system = master::System::load(package.structure());
+  master::LoadOptions options;
+  options.strict = strict;
+  auto system = master::System::load(package.structure(), options);
   loaded_ = std::make_unique<Loaded>(Loaded{std::move(package), std::move(system)});
 }
 

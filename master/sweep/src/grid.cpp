@@ -5,15 +5,10 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "dualcap/sweep/design.hpp"
 #include "text.hpp"
 
 namespace dualcap::sweep {
-namespace {
-
-constexpr std::size_t kMaxRuns = 100'000'000;
-
-}  // namespace
-
 std::size_t Grid::size() const noexcept {
   std::size_t n = 1;
   for (const GridAxis& axis : axes) n *= axis.values.size();
@@ -61,8 +56,8 @@ Grid parse_grid(std::string_view content, std::string_view source) {
     try {
       axis.parameter = &parameter_table().at(name);
       for (const GridAxis& other : grid.axes) {
-        if (other.parameter == axis.parameter) {
-          throw std::invalid_argument(std::string(name) + " already given on line " + std::to_string(other.line));
+        if (const auto variable = common_variable(*other.parameter, *axis.parameter)) {
+          throw std::invalid_argument(text::already_set(name, *variable, other.parameter->name, other.line));
         }
       }
       const Parameter& parameter = *axis.parameter;

@@ -20,6 +20,18 @@ const char* kind_name(DistributionKind kind) {
   return "?";
 }
 
+// cells * per_cell, refused (before anything is drawn) when it is 0 or above the runs limit.
+std::size_t checked_per_cell_runs(std::size_t cells, std::size_t per_cell) {
+  if (per_cell == 0) throw std::invalid_argument("--per-cell: the number of draws per cell must be > 0");
+  if (cells == 0 || per_cell > kMaxRuns / cells) {
+    throw std::invalid_argument("--per-cell " + std::to_string(per_cell) + ": " + std::to_string(cells) + " cells times " +
+                                std::to_string(per_cell) + " draws are more than a sweep's limit of " + kMaxRunsText +
+                                " runs (at most " + std::to_string(kMaxRuns / std::max<std::size_t>(cells, 1)) +
+                                " draws per cell)");
+  }
+  return cells * per_cell;
+}
+
 }  // namespace
 
 std::uint64_t splitmix64(std::uint64_t x) noexcept {
@@ -65,7 +77,9 @@ std::vector<Distribution> parse_distributions(std::string_view content, std::str
     const Parameter& p = *d.parameter;
     if (p.kind != ValueKind::real) text::fail_at(source, line_number, p.name + " is not a real parameter: it cannot be drawn");
     for (const Distribution& other : result) {
-      if (other.parameter == d.parameter) text::fail_at(source, line_number, p.name + " already given on line " + std::to_string(other.line));
+      if (const auto variable = common_variable(*other.parameter, *d.parameter)) {
+        text::fail_at(source, line_number, text::already_set(p.name, *variable, other.parameter->name, other.line));
+      }
     }
     std::vector<std::string_view> words;
     for (std::string_view w : text::split(text::trim(line.substr(equals + 1)), ' ')) {
@@ -108,6 +122,10 @@ MonteCarloDesign::MonteCarloDesign(std::vector<Distribution> distributions, std:
     : distributions_(std::move(distributions)), runs_(runs), seed_(seed) {
   if (distributions_.empty()) throw std::invalid_argument("Monte Carlo: no distributions");
   if (runs_ == 0) throw std::invalid_argument("Monte Carlo: the number of runs must be > 0");
+  if (runs_ > kMaxRuns) {
+    throw std::invalid_argument("Monte Carlo: " + std::to_string(runs_) + " runs are more than a sweep's limit of " +
+                                kMaxRunsText + " runs");
+  }
   for (const Distribution& d : distributions_) parameters_.push_back(d.parameter);
 }
 
@@ -127,16 +145,13 @@ std::string MonteCarloDesign::description() const {
 
 PerCellDesign::PerCellDesign(GridDesign grid, std::vector<Distribution> distributions, std::size_t per_cell,
                              std::uint64_t seed)
-    : grid_(std::move(grid)),
-      draws_(distributions, grid_.size() * std::max<std::size_t>(per_cell, 1), seed),
-      per_cell_(per_cell) {
-  if (per_cell_ == 0) throw std::invalid_argument("--per-cell: the number of draws per cell must be > 0");
+    : grid_(std::move(grid)), draws_(distributions, checked_per_cell_runs(grid_.size(), per_cell), seed), per_cell_(per_cell) {
   parameters_.assign(grid_.parameters().begin(), grid_.parameters().end());
   for (const Distribution& d : distributions) {
     for (const Parameter* varied : grid_.parameters()) {
-      if (varied == d.parameter) {
-        throw std::invalid_argument(std::to_string(d.line) + ": " + d.parameter->name +
-                                    " is an axis of the grid: it cannot also be drawn");
+      if (const auto variable = common_variable(*varied, *d.parameter)) {
+        throw std::invalid_argument(std::to_string(d.line) + ": " + d.parameter->name + " sets " + *variable +
+                                    ", which the grid's axis " + varied->name + " varies: it cannot also be drawn");
       }
     }
     parameters_.push_back(d.parameter);

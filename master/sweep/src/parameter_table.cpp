@@ -1,6 +1,7 @@
 #include "dualcap/sweep/parameter_table.hpp"
 
 #include <charconv>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -397,6 +398,18 @@ std::string_view trim(std::string_view text) {
 
 }  // namespace
 
+std::optional<std::string> common_variable(const Parameter& a, const Parameter& b) {
+  if (&a == &b) return a.name;
+  // A run parameter writes no system variable: it is its own.
+  const std::vector<std::string> own_a{a.name}, own_b{b.name};
+  const auto& left = a.writes.empty() ? own_a : a.writes;
+  const auto& right = b.writes.empty() ? own_b : b.writes;
+  for (const std::string& x : left) {
+    if (std::find(right.begin(), right.end(), x) != right.end()) return x;
+  }
+  return std::nullopt;
+}
+
 ParameterTable::ParameterTable(std::vector<Parameter> parameters) : parameters_(std::move(parameters)) {}
 
 const Parameter* ParameterTable::find(std::string_view name) const noexcept {
@@ -492,7 +505,16 @@ Assignment parse_assignment(std::string_view text) {
 
 std::vector<Assignment> parse_assignments(std::span<const std::string> texts) {
   std::vector<Assignment> assignments;
-  for (const std::string& t : texts) assignments.push_back(parse_assignment(t));
+  for (std::size_t i = 0; i < texts.size(); ++i) {
+    Assignment next = parse_assignment(texts[i]);
+    for (std::size_t k = 0; k < assignments.size(); ++k) {
+      if (const auto variable = common_variable(*assignments[k].parameter, *next.parameter)) {
+        throw std::invalid_argument("\"" + texts[k] + "\" and \"" + texts[i] + "\" both set " + *variable +
+                                    ": give each value once");
+      }
+    }
+    assignments.push_back(next);
+  }
   return assignments;
 }
 

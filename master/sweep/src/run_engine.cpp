@@ -58,7 +58,7 @@ EngineFactory engine_factory(EngineKind kind, const EngineOptions& options) {
       if (!std::filesystem::exists(system)) {
         throw MissingSystemError(system);
       }
-      return [system] { return std::make_unique<FmuEngine>(system); };
+      return [system, strict = options.strict] { return std::make_unique<FmuEngine>(system, strict); };
     }
   }
   throw std::invalid_argument("unknown engine");

@@ -104,4 +104,11 @@ void fail_at(std::string_view source, int line, const std::string& reason) {
   throw std::invalid_argument(std::string(source) + ":" + std::to_string(line) + ": " + reason);
 }
 
+std::string already_set(std::string_view name, std::string_view variable, std::string_view earlier_name, int earlier_line) {
+  const std::string line = "line " + std::to_string(earlier_line) + " (" + std::string(earlier_name) + ")";
+  if (name == earlier_name) return std::string(name) + " already given on line " + std::to_string(earlier_line);
+  if (variable == name) return std::string(name) + " is set already by " + line + ": give it once";
+  return std::string(name) + " sets " + std::string(variable) + ", which " + line + " sets already: give it once";
+}
+
 }  // namespace dualcap::sweep::text

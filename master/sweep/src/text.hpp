@@ -23,5 +23,9 @@ namespace dualcap::sweep::text {
 [[nodiscard]] std::vector<std::string> csv_fields(std::string_view line);
 // Refuses line `line` of a design file: std::invalid_argument "source:line: reason".
 [[noreturn]] void fail_at(std::string_view source, int line, const std::string& reason);
+// The reason for a design file's line `name` that sets `variable`, which line `earlier_line`
+// (`earlier_name`) sets already.
+[[nodiscard]] std::string already_set(std::string_view name, std::string_view variable, std::string_view earlier_name,
+                                      int earlier_line);
 
 }  // namespace dualcap::sweep::text

@@ -78,7 +78,7 @@ void require_finite(const TrajectoryRow& row) {
   for_each_column(row, [&](const char* name, double value) {
     if (std::isfinite(value)) return;
     throw std::runtime_error(std::string("\"") + name + "\" is " + text::number(value) + " at t = " + text::number(row.time) +
-                             " s: the run is stopped there (the rows before it are kept); check the parameters for values " +
+                             " s: the run is stopped there; check the parameters for values " +
                              "out of their physical range");
   });
 }
@@ -127,7 +127,17 @@ void TrajectoryCsv::finish() {
   if (file_.committed()) return;
   if (!last_written_) write(last_);
   last_written_ = true;
+  file_.close();
+}
+
+void TrajectoryCsv::commit() {
+  finish();
   file_.commit();
+}
+
+std::filesystem::path TrajectoryCsv::commit_failed_run() {
+  finish();
+  return file_.commit_failed_run();
 }
 
 }  // namespace dualcap::sweep

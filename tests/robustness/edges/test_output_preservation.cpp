@@ -1,15 +1,21 @@
-// Issue 15, class 1: an existing file is never destroyed by a run that is refused. The property:
-// for every command, a run that fails its argument checks leaves every file in its output paths
-// (and everything else in the folder it runs in) byte for byte as it was, and no temporary
-// beside them. Plus: an output that names an input is refused, and `merge` never rewrites its
-// shards and writes sweep.json beside OUT.
+// An existing file is never destroyed by a run that is refused or fails. The property: for every
+// command, a run that fails its argument checks leaves every file in its output paths (and
+// everything else in the folder it runs in) byte for byte as it was, and no temporary beside
+// them. Plus: an output that names a file the run reads (an input, a system's FMU or parameter
+// set) is refused; a failed run keeps its rows beside the earlier result, which stays; a case
+// folder changes as one unit; devices and FIFOs are written, not replaced, and links followed;
+// `merge` never rewrites its shards and writes sweep.json beside OUT.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cctype>
 #include <filesystem>
 #include <set>
 #include <string>
+#include <thread>
 #include <vector>
+
+#include <sys/stat.h>
 
 #include "edge_support.hpp"
 #include "support/scratch_dir.hpp"
@@ -61,6 +67,12 @@ std::vector<RefusedRun> refused_runs() {
       {"system coarse refinement",
        {"simulate", kSsp, "--refine-while", "contact.in_contact1", "--refine-step", "0.01", "--output", "keep.csv"}, {"keep.csv"}},
       {"system output is the parameters", {"simulate", kSsp, "--parameters", "p.ssv", "--output", "p.ssv"}, {"p.ssv"}},
+      {"system output is a component FMU",
+       {"simulate", "sys/SystemStructure.ssd", "--stop", "0.01", "--output", "sys/resources/DualArmPlant.fmu"},
+       {"sys/resources/DualArmPlant.fmu"}},
+      {"system output is a bound parameter set",
+       {"simulate", "sys/SystemStructure.ssd", "--stop", "0.01", "--output", "sys/resources/../resources/case3.ssv"},
+       {"sys/resources/case3.ssv"}},
       // case
       {"case step beyond end", {"case", "3", "--out", "c3", "--engine", "direct", "--set", "run.end_time=1", "--set", "run.step=2"}, kCaseFiles},
       {"case too many steps", {"case", "3", "--out", "c3", "--engine", "direct", "--set", "run.step=1e-9"}, kCaseFiles},
@@ -73,6 +85,11 @@ std::vector<RefusedRun> refused_runs() {
       // sweep
       {"sweep jobs abc", {"sweep", "--out", "sw", "--jobs", "abc"}, kSweepFiles},
       {"sweep max runs 0", {"sweep", "--out", "sw", "--max-runs", "0"}, kSweepFiles},
+      {"sweep per cell beyond the limit", {"sweep", "--out", "sw", "--per-cell", "1000000000000", "--dist", "start.dist", "--max-runs", "2"},
+       kSweepFiles},
+      {"sweep monte carlo beyond the limit",
+       {"sweep", "--out", "sw", "--monte-carlo", "18446744073709551615", "--dist", "start.dist", "--max-runs", "1"}, kSweepFiles},
+      {"sweep alias twice in a grid", {"sweep", "--out", "sw", "--grid", "alias_twice.grid"}, kSweepFiles},
       {"sweep step beyond end", {"sweep", "--out", "sw", "--engine", "direct", "--set", "run.end_time=1", "--set", "run.step=2"}, kSweepFiles},
       {"sweep bad system", {"sweep", "--out", "sw", "--system", "broken.ssd", "--grid", "small.grid", "--progress", "none"},
        kSweepFiles, 1},
@@ -88,6 +105,9 @@ std::vector<RefusedRun> refused_runs() {
       {"reproduce grid without V_h", {"reproduce", "--out", "rp", "--grid", "no_vh.grid", "--no-figures"}, {"rp/REPRODUCTION.md"}},
       {"reproduce jobs 0", {"reproduce", "--out", "rp", "--jobs", "0"}, {"rp/REPRODUCTION.md"}},
       {"reproduce unknown variant", {"reproduce", "--out", "rp", "--variants", "no_such"}, {"rp/REPRODUCTION.md"}},
+      {"reproduce draws beyond the limit", {"reproduce", "--out", "rp", "--draws", "1000000"}, {"rp/REPRODUCTION.md"}},
+      {"case alias and name together", {"case", "3", "--out", "c3", "--set", "V_h=0.1", "--set", "plant.init.approach_speed=0.2"},
+       kCaseFiles},
       // the commands without result files: nothing appears in the folder they run in
       {"info missing file", {"info", "missing.fmu"}, kNoOutputs, 1},
       {"demo unknown case", {"demo", "--case", "5"}, kNoOutputs},
@@ -100,13 +120,19 @@ std::vector<RefusedRun> refused_runs() {
 class RefusedRunsKeepFiles : public ::testing::TestWithParam<RefusedRun> {
  protected:
   // The inputs every case may name, and a few small files (shards, grids) they read.
-  void prepare(const std::filesystem::path& dir) {
+  void prepare(const std::filesystem::path& dir, const RefusedRun& c) {
     std::filesystem::copy_file(DUALCAP_DAHLQUIST_FMU, dir / "copy.fmu");
     write_text(dir / "table.csv", "time,u\n0,1\n1,2\n");
     write_text(dir / "p.ssv", "not really a parameter set\n");
     write_text(dir / "broken.ssd", "not a system structure\n");
     write_text(dir / "small.grid", "controller.control.tracking_angle = 65\ncontroller.control.speed_ratio = 7\nV_h = 0.25\n");
     write_text(dir / "no_vh.grid", "controller.control.tracking_angle = 65, 80\ncontroller.control.speed_ratio = 7\n");
+    write_text(dir / "alias_twice.grid", "V_h = 0.1, 0.2\nplant.init.approach_speed = 0.1\n");
+    write_text(dir / "start.dist", "plant.init.target.dx = uniform 0.008 0.012\n");
+    // The unpacked capture system, for the cases that name its files (7 MB: only those).
+    const bool names_system = std::any_of(c.arguments.begin(), c.arguments.end(),
+                                          [](const std::string& a) { return a.starts_with("sys/"); });
+    if (names_system) std::filesystem::copy(DUALCAP_CAPTURE_DIR, dir / "sys", std::filesystem::copy_options::recursive);
     const std::string manifest = "{\n  \"format\": \"dualcap sweep 1\",\n  \"total_runs\": 3,\n  \"shard\": \"K/2\"\n}\n";
     std::filesystem::create_directories(dir / "a");
     std::filesystem::create_directories(dir / "b");
@@ -133,7 +159,7 @@ class RefusedRunsKeepFiles : public ::testing::TestWithParam<RefusedRun> {
 TEST_P(RefusedRunsKeepFiles, EveryFileInTheOutputPathsIsByteIdentical) {
   const RefusedRun& c = GetParam();
   const auto dir = work_.path();
-  prepare(dir);
+  prepare(dir, c);
   for (const std::string& output : c.outputs) {
     std::filesystem::create_directories((dir / output).parent_path());
     if (!std::filesystem::exists(dir / output)) write_text(dir / output, "precious " + output + "\n");
@@ -189,6 +215,73 @@ TEST_F(Outputs, ASuccessfulRunReplacesTheFileWholeAndLeavesNoTemporary) {
   const std::string csv = read_text(work_.path() / "out.csv");
   EXPECT_TRUE(csv.starts_with("\"time\",\"x\"\n")) << csv.substr(0, 80);
   EXPECT_EQ(csv.find("older"), std::string::npos);
+  EXPECT_TRUE(leftovers(work_.path()).empty());
+}
+
+// A run that fails along the way (the target's spin makes the energy infinite at once) leaves
+// the earlier result as it was; its rows go beside it, and the message says where.
+TEST_F(Outputs, AFailedRunLeavesTheEarlierResultAndKeepsItsRowsBeside) {
+  write_text(work_.path() / "keep.csv", "a good earlier result\n");
+  const Result r = dualcap({"simulate", DUALCAP_CAPTURE_SSP, "--stop", "0.1", "--set", "plant.init.target.omega=1e308", "--output",
+                            "keep.csv"});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_EQ(read_text(work_.path() / "keep.csv"), "a good earlier result\n");
+  EXPECT_TRUE(read_text(work_.path() / "keep.failed.csv").starts_with("\"time\","));
+  EXPECT_NE(r.err.find("the rows up to the failure are in keep.failed.csv, and keep.csv is left as it was"), std::string::npos)
+      << r.err;
+  EXPECT_TRUE(leftovers(work_.path()).empty());
+}
+
+// A case folder is one unit: a case whose integrator gives up at t = 8.9 s leaves the earlier
+// run's files (and figures) as they were, with its trajectory beside them; the next good run
+// replaces the files and removes what belonged to earlier runs.
+TEST_F(Outputs, ACaseFolderChangesAsOneUnit) {
+  const auto dir = work_.path() / "c3";
+  std::filesystem::create_directories(dir);
+  for (const char* name : {"trajectory.csv", "summary.json", "case.json", "snapshots.png"}) write_text(dir / name, "earlier\n");
+  const Snapshot before = snapshot(dir);
+  const Result failed = dualcap({"case", "3", "--out", "c3", "--no-figures", "--set", "plant.solver.max_steps=20"});
+  EXPECT_EQ(failed.exit_code, 1) << failed.err;
+  EXPECT_NE(failed.err.find("the trajectory up to the failure is in c3/trajectory.failed.csv, and the earlier results in c3 are "
+                            "left as they were"),
+            std::string::npos)
+      << failed.err;
+  Snapshot after = snapshot(dir);
+  EXPECT_TRUE(after.erase("trajectory.failed.csv") == 1 && after.erase("case.failed.json") == 1) << differences(before, after);
+  EXPECT_TRUE(before == after) << differences(before, after);
+
+  const Result good = dualcap({"case", "3", "--out", "c3", "--no-figures", "--set", "run.end_time=0.5"});
+  ASSERT_EQ(good.exit_code, 0) << good.err;
+  std::set<std::string> names;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) names.insert(entry.path().filename().string());
+  EXPECT_EQ(names, (std::set<std::string>{"trajectory.csv", "summary.json", "case.json"}));
+  EXPECT_NE(read_text(dir / "summary.json"), "earlier\n");
+}
+
+// A FIFO (as a device such as /dev/null) is written, not replaced by a regular file: its reader
+// gets the results and it is still a FIFO afterwards.
+TEST_F(Outputs, AFifoIsWrittenNotReplaced) {
+  const auto fifo = work_.path() / "results.fifo";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  std::string received;
+  std::thread reader([&] { received = read_text(fifo); });
+  const Result r = dualcap({"simulate", DUALCAP_DAHLQUIST_FMU, "--output", "results.fifo"});
+  reader.join();
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(received.starts_with("\"time\",\"x\"\n")) << received.substr(0, 80);
+  EXPECT_EQ(std::filesystem::status(fifo).type(), std::filesystem::file_type::fifo);
+  EXPECT_TRUE(leftovers(work_.path()).empty());
+}
+
+// An output that is a symbolic link keeps its link; the file it names gets the results.
+TEST_F(Outputs, AnOutputThatIsALinkKeepsTheLink) {
+  std::filesystem::create_directories(work_.path() / "results");
+  write_text(work_.path() / "results/real.csv", "earlier\n");
+  std::filesystem::create_symlink("results/real.csv", work_.path() / "link.csv");
+  const Result r = dualcap({"simulate", DUALCAP_DAHLQUIST_FMU, "--output", "link.csv"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::is_symlink(work_.path() / "link.csv"));
+  EXPECT_TRUE(read_text(work_.path() / "results/real.csv").starts_with("\"time\",\"x\"\n"));
   EXPECT_TRUE(leftovers(work_.path()).empty());
 }
 

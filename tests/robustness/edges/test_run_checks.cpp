@@ -93,7 +93,7 @@ TEST_F(RunChecks, MoreStepsThanTheLimitAreRefusedUnlessForced) {
   EXPECT_TRUE(contains(s.err, "1e+09 communication steps")) << s.err;
   const Result sweep = dualcap({"sweep", "--engine", "direct", "--set", "run.step=1e-9", "--out", "sw"});
   EXPECT_EQ(sweep.exit_code, 2) << sweep.err;
-  EXPECT_TRUE(contains(sweep.err, "run 0: run.step 1e-09 s")) << sweep.err;
+  EXPECT_TRUE(contains(sweep.err, "error: run.step 1e-09 s")) << sweep.err;
   const Result demo = dualcap({"demo", "--step", "1e-9"});
   EXPECT_EQ(demo.exit_code, 2) << demo.err;
   // Just beyond the limit, forced: it runs (1.25e7 steps of a one-line ODE, every 0.25 s recorded).
@@ -190,8 +190,9 @@ TEST_F(RunChecks, ANonFiniteTrajectoryValueEndsTheCaseKeepingTheRowsBefore) {
                             "--set", "plant.solver.order=4"});
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_TRUE(contains(r.err, " is inf at t = ")) << r.err;
-  EXPECT_TRUE(contains(r.err, "the rows before it are kept")) << r.err;
-  const std::string csv = read_text(work_.path() / "case3/trajectory.csv");
+  EXPECT_TRUE(contains(r.err, "the trajectory up to the failure is in case3/trajectory.failed.csv")) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(work_.path() / "case3/trajectory.csv"));
+  const std::string csv = read_text(work_.path() / "case3/trajectory.failed.csv");
   EXPECT_GE(std::count(csv.begin(), csv.end(), '\n'), 2) << csv.substr(0, 200);
   EXPECT_FALSE(contains(csv, "inf")) << "a non-finite value was written";
   EXPECT_FALSE(contains(csv, "nan"));
@@ -201,7 +202,9 @@ TEST_F(RunChecks, ANonFiniteOutputEndsSimulateNamingTheVariableAndTheTime) {
   const Result r = dualcap({"simulate", DUALCAP_DAHLQUIST_FMU, "--set", "x0=1e300", "--set", "k=-100", "--output", "x.csv"});
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_TRUE(contains(r.err, "\"x\" is inf at t = 0.14")) << r.err;
-  const std::string csv = read_text(work_.path() / "x.csv");
+  EXPECT_TRUE(contains(r.err, "the rows up to the failure are in x.failed.csv")) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(work_.path() / "x.csv"));
+  const std::string csv = read_text(work_.path() / "x.failed.csv");
   const auto times = column(csv, 0);
   ASSERT_FALSE(times.empty());
   EXPECT_NEAR(std::stod(times.back()), 0.13, 1e-9);  // the last finite row
@@ -248,7 +251,7 @@ TEST_F(RunChecks, MessageJobsStatesTheBoundThatApplies) {
   for (const char* command : {"sweep", "reproduce"}) {
     const Result r = dualcap({command, "--jobs", "abc"});
     EXPECT_EQ(r.exit_code, 2) << r.err;
-    EXPECT_TRUE(contains(r.err, "--jobs: \"abc\" is not a whole number >= 1")) << r.err;
+    EXPECT_TRUE(contains(r.err, "--jobs: \"abc\" is not a whole number in 1 .. 1024")) << r.err;
   }
 }
 
@@ -280,7 +283,7 @@ TEST_F(RunChecks, MessageResumeTellsAMissingAndAnInvalidSweepJsonApart) {
 TEST_F(RunChecks, MessageMaxRunsZeroIsRefused) {
   const Result r = dualcap({"sweep", "--engine", "direct", "--max-runs", "0", "--out", "sw"});
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_TRUE(contains(r.err, "--max-runs: \"0\" is not a whole number >= 1")) << r.err;
+  EXPECT_TRUE(contains(r.err, "--max-runs: \"0\" is not a whole number in 1 .. 100000000")) << r.err;
   EXPECT_FALSE(std::filesystem::exists(work_.path() / "sw/sweep.csv"));
 }
 

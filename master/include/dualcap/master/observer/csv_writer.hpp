@@ -3,9 +3,10 @@
 // %.17g (locale-independent, round-trip exact), booleans 0/1, strings quoted ("" for ").
 //
 // A file is written through AtomicFile: it replaces an existing file only once the run has
-// started (on_start) and ended (on_end, completed or failed: a failed run keeps its rows up to
-// the failure); a run refused before it starts, or ended by a signal, leaves the file as it was.
-// Every row is checked as it is written, so a closed standard output ends the run at once.
+// started (on_start) and completed (on_end). A failed run leaves the file as it was and keeps
+// its rows up to the failure in failed_run_name(file) ("out.failed.csv"); a run refused before
+// it starts, or ended by a signal, leaves the file as it was and writes nothing. Every row is
+// checked as it is written, so a closed standard output ends the run at once.
 #pragma once
 
 #include <cstdio>
@@ -33,6 +34,8 @@ class CsvWriter final : public Observer {
   // Flushes (a file: and renames it into place); throws std::runtime_error when anything could
   // not be written.
   void on_end(double time, RunEnd how) override;
+  // Where a failed run's rows went (empty: the run did not fail, or wrote to a stream).
+  [[nodiscard]] const std::filesystem::path& failed_rows() const noexcept { return failed_rows_; }
 
  private:
   void put(std::string_view text);
@@ -41,6 +44,7 @@ class CsvWriter final : public Observer {
   void put_quoted(std::string_view text);
 
   std::unique_ptr<AtomicFile> owned_;
+  std::filesystem::path failed_rows_;
   bool started_ = false;
   std::FILE* out_ = nullptr;
   std::string label_;

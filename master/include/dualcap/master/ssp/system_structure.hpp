@@ -51,6 +51,7 @@ struct ParameterSet {
 struct ParameterBinding {
   std::string prefix;          // prepended to every parameter name (SSP 1.0 section 5.6.1)
   std::string source;          // the source attribute as written; empty for inline values
+  std::filesystem::path file;  // the .ssv read, resolved against the .ssd's directory; empty inline
   ParameterSet values;
   int line = 0;
 };
@@ -97,6 +98,9 @@ struct SystemStructure {
   CoSimulationHints hints;
 
   [[nodiscard]] const Component* find_component(std::string_view name) const;
+  // Every file the system reads besides the .ssd: the components' FMUs and the parameter sets
+  // bound to the system or to a component (an output may not name one of them).
+  [[nodiscard]] std::vector<std::filesystem::path> files() const;
   [[nodiscard]] const Unit* find_unit(std::string_view name) const;
 };
 

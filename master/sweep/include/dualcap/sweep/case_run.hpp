@@ -28,8 +28,15 @@ struct CaseReport {
   std::filesystem::path trajectory, summary_json, case_json;
 };
 
-// Throws what the engine throws (std::invalid_argument for a bad spec, std::runtime_error for a
-// failed run); the trajectory up to a failure is kept.
+// The files a case writes into its folder, and the figures drawn from them (case_figures.py).
+inline constexpr const char* kCaseFiles[] = {"trajectory.csv", "summary.json", "case.json"};
+inline constexpr const char* kCaseFigureFiles[] = {"snapshots.png", "angular_velocity.png", "animation.gif"};
+
+// Writes the folder as one unit: all of kCaseFiles of this run replace those of an earlier run
+// (whose figures, and whose failed run's files, are removed), or none of them do. Throws what
+// the engine throws: std::invalid_argument for a bad spec (nothing written); for a run that
+// fails along the way, std::runtime_error saying where its trajectory up to the failure is
+// (trajectory.failed.csv, case.failed.json) while the earlier results stay as they were.
 [[nodiscard]] CaseReport run_case(const CaseSettings& settings);
 
 [[nodiscard]] std::string case_manifest(const CaseSettings& settings);

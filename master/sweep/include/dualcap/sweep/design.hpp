@@ -13,6 +13,11 @@
 
 namespace dualcap::sweep {
 
+// The most runs one sweep may have (a grid, Monte Carlo runs, cells times draws): 10^8 runs of
+// about 20 ms each are 23 core-days, beyond what anyone runs from one command.
+inline constexpr std::size_t kMaxRuns = 100'000'000;
+inline constexpr const char* kMaxRunsText = "10^8";
+
 class Design {
  public:
   virtual ~Design() = default;

@@ -21,7 +21,8 @@ class FmuEngine final : public RunEngine {
  public:
   // Loads the system (.ssp or .ssd) with components plant, contact and controller; throws the
   // master's LoadError when it cannot.
-  explicit FmuEngine(const std::filesystem::path& system_file);
+  // `strict`: the system's undriven inputs are refused (master::LoadOptions::strict).
+  explicit FmuEngine(const std::filesystem::path& system_file, bool strict = false);
   ~FmuEngine() override;
   FmuEngine(const FmuEngine&) = delete;
   FmuEngine& operator=(const FmuEngine&) = delete;

@@ -15,6 +15,7 @@
 
 #include <functional>
 #include <span>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -47,6 +48,11 @@ struct Parameter {
   // the expansion (alias, informational: its system rows carry the values); none (run).
   std::vector<std::string> writes;
 };
+
+// A variable that `a` and `b` both set (one parameter twice, an alias and a name of its
+// expansion, a name and its mirror), or nothing: one grid, distribution file or set of --set
+// values may set each variable once.
+[[nodiscard]] std::optional<std::string> common_variable(const Parameter& a, const Parameter& b);
 
 class ParameterTable {
  public:

@@ -67,6 +67,7 @@ enum class EngineKind {
 
 struct EngineOptions {
   std::string system_file;  // fmu: the capture system (.ssp or .ssd); empty: the build's own
+  bool strict = false;      // fmu: an input that no connection drives is refused, not warned about
 };
 
 // The FMU engine's capture system is not there; the CLI says which flags choose another.

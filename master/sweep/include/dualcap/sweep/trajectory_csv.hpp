@@ -4,9 +4,9 @@
 // (shoulder, elbow, wrist, tip-sphere centre of each arm; base corners), contact flags, normal
 // forces, target-base distance, sequence phase and impact counts.
 //
-// Written through master::AtomicFile: the file appears (or replaces an earlier one) at finish()
-// only. A point with an infinite or NaN value ends the run with an error naming the column and
-// the time; finish() then still keeps the rows before it.
+// Written through master::AtomicFile: the file appears (or replaces an earlier one) at commit()
+// only, or goes to trajectory.failed.csv with commit_failed_run(). A point with an infinite or
+// NaN value ends the run with an error naming the column and the time.
 #pragma once
 
 #include <cstdio>
@@ -31,9 +31,13 @@ class TrajectoryCsv final : public RunObserver {
   TrajectoryCsv(const std::filesystem::path& file, double output_interval);
 
   void on_point(const scenario::RunSignals& signals, const TrajectoryRow& row) override;
-  // Writes the last point if it was not yet and puts the file in place; std::runtime_error on a
-  // write error. Without it the file is not written at all.
+  // Writes the last point if it was not yet and closes the file without putting it in place;
+  // std::runtime_error on a write error.
   void finish();
+  // finish(), then the file in place (master::AtomicFile::commit); without it nothing is written.
+  void commit();
+  // finish(), then the rows in trajectory.failed.csv, the earlier trajectory.csv left as it was.
+  std::filesystem::path commit_failed_run();
   [[nodiscard]] long rows_written() const noexcept { return rows_; }
 
  private:
