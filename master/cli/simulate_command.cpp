@@ -33,7 +33,7 @@ constexpr std::array kSimulateFlags{
     Flag{"--variables", "NAME", Arity::List, "variables to record (default: all outputs; a system's: its output connectors, else every component output)"},
     Flag{"--force", "", Arity::Switch, "run even when the step gives more than 1e7 communication steps"},
     Flag{"--tolerance", "TOL", Arity::One,
-         "relative tolerance for fmi2SetupExperiment (toleranceDefined; default: DefaultExperiment tolerance)"},
+         "relative tolerance for fmi2SetupExperiment (toleranceDefined; default: none defined, each FMU uses its own)"},
     Flag{"--log-level", "LEVEL", Arity::One, "error, warning (default), info or debug (debug also turns on the FMU's debug logging)"},
     Flag{"--algorithm", "NAME", Arity::One, "system: gauss-seidel (default, in dependency order) or jacobi"},
     Flag{"--refine-while", "SIGNAL", Arity::Repeated, "system: use --refine-step while this Boolean (component.variable) is true"},

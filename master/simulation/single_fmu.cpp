@@ -16,7 +16,7 @@ SingleFmuSimulation::SingleFmuSimulation(std::shared_ptr<const Fmu> fmu, SingleF
                 setup.instance_options),
       start_values_(std::move(setup.start_values)),
       inputs_(std::move(setup.inputs)),
-      tolerance_(setup.tolerance ? setup.tolerance : fmu->model().default_experiment.tolerance) {
+      tolerance_(setup.tolerance) {
   const auto& model = fmu->model();
   if (inputs_) {
     for (const auto& start : start_values_) {

@@ -354,7 +354,7 @@ void SystemSimulation::get_one(std::size_t component, std::size_t variable, Slot
 
 void SystemSimulation::initialize(double start, double stop) {
   for (auto& unit : units_) {
-    unit.instance.setup_experiment(start, stop, tolerance_ ? tolerance_ : unit.instance.model().default_experiment.tolerance);
+    unit.instance.setup_experiment(start, stop, tolerance_);
     apply_start_values(unit.instance, unit.start_values, StartPhase::Instantiated);
   }
   for (auto& unit : units_) unit.instance.enter_initialization_mode();

@@ -23,7 +23,8 @@ struct SingleFmuSetup {
   std::vector<StartValue> start_values; // see input/start_values.hpp
   std::optional<InputTable> inputs;
   std::vector<std::string> recorded;    // variable names; empty: every output, in model order
-  std::optional<double> tolerance;      // for fmi2SetupExperiment; default: DefaultExperiment's
+  // For fmi2SetupExperiment (toleranceDefined); nothing: not defined, the FMU uses its own setting.
+  std::optional<double> tolerance;
   InstanceOptions instance_options;
 };
 

@@ -45,7 +45,8 @@ struct SystemSetup {
   // every component (in component order, then model order).
   std::vector<std::string> recorded;
   std::optional<StepRefinement> refinement;
-  // Relative tolerance for every unit's fmi2SetupExperiment; nothing: each unit's DefaultExperiment's.
+  // Relative tolerance for every unit's fmi2SetupExperiment (toleranceDefined); nothing: not
+  // defined, each unit uses its own setting (the plant's solver.rtol).
   std::optional<double> tolerance;
   InstanceOptions instance_options;
 };
