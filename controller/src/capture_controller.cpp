@@ -42,10 +42,7 @@
 #include <cmath>
 
 #include <Eigen/Cholesky>
-#include <Eigen/LU>  // the 3x3 block determinants
-
-#include "fixed_ldlt.hpp"
-#include "fixed_lu.hpp"
+#include <Eigen/LU>
 
 namespace dualcap::controller {
 
@@ -53,6 +50,7 @@ namespace {
 
 using JStar = Eigen::Matrix<double, 6, plant::kArmDof>;
 using Twist6 = Eigen::Matrix<double, 6, 1>;
+using JStarLu = Eigen::PartialPivLU<JStar>;
 
 const ControllerParameters& validated(const ControllerParameters& params) {
   params.validate();
@@ -68,25 +66,21 @@ double damping_squared(double manipulability, double threshold, double lambda0) 
   return lambda0 * lambda0 * ramp * ramp;
 }
 
-// x with a x = b for the damped matrix; LDLT's solve treats vanishing pivots as zero, so x is
-// finite even if a is singular (lambda0 = 0). The fixed-size LDLT gives Eigen's bits.
+// x with a x = b for the damped matrix; LDLT's solve treats vanishing pivots as zero (the
+// pseudo-inverse of D), so x is finite even if a is singular (lambda0 = 0).
 Twist6 damped_solve(const Eigen::Matrix<double, 6, 6>& a, const Twist6& b) {
-  if constexpr (detail::FixedLdlt<6>::matches_eigen) {
-    return detail::FixedLdlt<6>(a).solve(b);
-  } else {
-    return a.ldlt().solve(b);
-  }
+  return Eigen::LDLT<Eigen::Matrix<double, 6, 6>>(a).solve(b);
 }
 
 // Joint rates for the task rates `rhs` = xdot_h^d - drift. Per-arm damping acts on that arm's
 // task rows: phidot = J*^T (J* J*^T + diag(l1^2 I3, l2^2 I3))^-1 rhs. Then J* phidot =
 // rhs - Lambda y, so an undamped arm still gets its command exactly; the matrix is positive
 // definite whenever the undamped arms' rows are independent. No allocation (fixed sizes).
-plant::JointVector resolve_joint_rates(const JStar& jstar, const detail::FixedLu<6>& lu,
+plant::JointVector resolve_joint_rates(const JStar& jstar, const JStarLu& lu,
                                        const Twist6& rhs, const std::array<double, 2>& lambda_sq,
                                        double fallback_lambda_sq) {
   if (lambda_sq[0] == 0.0 && lambda_sq[1] == 0.0) {
-    const plant::JointVector exact = lu.solve(rhs);
+    const plant::JointVector exact = lu.solve(rhs);  // inf or NaN where a pivot is zero
     if (exact.allFinite()) return exact;
     // Only with manipulability_threshold = 0: J* exactly singular. Damp both arms.
     const Eigen::Matrix<double, 6, 6> a =
@@ -189,7 +183,7 @@ const ControllerOutputs& CaptureController::step(const ControllerInputs& in, con
   // phidot_d = J*^-1 (xdot_h^d - drift) (docs/MODEL.md §4): the drift carries the momentum the
   // impacts have given the robot.
   const plant::GeneralizedJacobian g = model_.generalized_jacobian(kin, in.qdot);
-  const detail::FixedLu<6> lu(g.jstar);  // Eigen's PartialPivLU bit for bit, at fixed size
+  const JStarLu lu(g.jstar);
   const double full_det = std::abs(lu.determinant());
   std::array<double, 2> block_det{};
   for (int k = 0; k < 2; ++k) {

@@ -1,9 +1,8 @@
 # The control laws alone: no robot model needed.
 dualcap_add_test(controller_law_tests
-  SOURCES test_path_tracking.cpp test_capture_sequence.cpp test_parameters.cpp test_fixed_lu.cpp test_fixed_ldlt.cpp
+  SOURCES test_path_tracking.cpp test_capture_sequence.cpp test_parameters.cpp
           slope_form_reference.cpp
   LIBS dualcap::controller)
-target_include_directories(controller_law_tests PRIVATE ${PROJECT_SOURCE_DIR}/controller/src)
 
 # The controller on the robot model: generalized Jacobian, resolved motion rate control, servo.
 dualcap_add_test(controller_robot_tests
