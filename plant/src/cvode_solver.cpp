@@ -31,7 +31,7 @@ struct CvodeFree {
 };
 
 // What CVODE's callbacks reach through its user_data (a CallbackData): the plant's right-hand
-// side and the tolerances, and what the jacobian needs of the integrator.
+// side, and what the jacobian needs of the integrator.
 struct Callbacks : CallbackData {
   void* memory = nullptr;
   N_Vector weights = nullptr;  // error weights, fetched for the difference increments
@@ -77,8 +77,6 @@ class CvodeSolver final : public OdeSolver {
     if (!weights_) throw std::runtime_error("N_VClone failed");
     callbacks_.rhs = rhs;
     callbacks_.rhs_data = user_data;
-    callbacks_.relative_tolerance = settings.relative_tolerance;
-    callbacks_.absolute_tolerance = settings.absolute_tolerance;
     callbacks_.weights = weights_.get();
     const bool adams = settings.method == IntegratorMethod::cvode_adams;
     memory_.reset(CVodeCreate(adams ? CV_ADAMS : CV_BDF, context));
@@ -88,7 +86,8 @@ class CvodeSolver final : public OdeSolver {
     check_cvode_setup(CVodeSetErrHandlerFn(mem, &SolverLog::record, &log), "CVodeSetErrHandlerFn");
     check_cvode_setup(CVodeInit(mem, &forward_rhs, 0.0, y), "CVodeInit");
     check_cvode_setup(CVodeSetUserData(mem, static_cast<CallbackData*>(&callbacks_)), "CVodeSetUserData");
-    check_cvode_setup(CVodeWFtolerances(mem, &error_weights), "CVodeWFtolerances");
+    check_cvode_setup(CVodeSStolerances(mem, settings.relative_tolerance, settings.absolute_tolerance),
+                      "CVodeSStolerances");
     check_cvode_setup(CVodeSetMaxNumSteps(mem, settings.max_internal_steps), "CVodeSetMaxNumSteps");
     if (settings.order > 0) check_cvode_setup(CVodeSetMaxOrd(mem, settings.order), "CVodeSetMaxOrd");
     if (adams) {

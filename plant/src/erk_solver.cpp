@@ -25,13 +25,14 @@ class ErkSolver final : public OdeSolver {
  public:
   ErkSolver(SUNContext context, N_Vector y, RhsFunction rhs, void* user_data,
             const IntegratorSettings& settings, SolverLog& log)
-      : callbacks_{rhs, user_data, settings.relative_tolerance, settings.absolute_tolerance} {
+      : callbacks_{rhs, user_data} {
     memory_.reset(ERKStepCreate(&forward_rhs, 0.0, y, context));
     if (!memory_) throw std::runtime_error("ERKStepCreate failed");
     void* mem = memory_.get();
     check_arkode_setup(ERKStepSetErrHandlerFn(mem, &SolverLog::record, &log), "ERKStepSetErrHandlerFn");
     check_arkode_setup(ERKStepSetUserData(mem, &callbacks_), "ERKStepSetUserData");
-    check_arkode_setup(ERKStepWFtolerances(mem, &error_weights), "ERKStepWFtolerances");
+    check_arkode_setup(ERKStepSStolerances(mem, settings.relative_tolerance, settings.absolute_tolerance),
+                       "ERKStepSStolerances");
     check_arkode_setup(ERKStepSetMaxNumSteps(mem, settings.max_internal_steps), "ERKStepSetMaxNumSteps");
     if (settings.order > 0) {
       check_arkode_setup(ERKStepSetOrder(mem, settings.order), "ERKStepSetOrder");

@@ -35,25 +35,16 @@ class SolverLog {
 
 using RhsFunction = int (*)(double t, N_Vector y, N_Vector ydot, void* user_data);
 
-// What a stepper's callbacks reach through its user_data, which its error-weight function gets
-// too: the plant's right-hand side with its own data, and the scalar tolerances.
+// What a stepper's callbacks reach through its user_data: the plant's right-hand side with its
+// own data.
 struct CallbackData {
   RhsFunction rhs = nullptr;
   void* rhs_data = nullptr;
-  double relative_tolerance = 0.0;
-  double absolute_tolerance = 0.0;
 };
 
 inline int forward_rhs(double t, N_Vector y, N_Vector ydot, void* callback_data) {
   const auto& c = *static_cast<const CallbackData*>(callback_data);
   return c.rhs(t, y, ydot, c.rhs_data);
-}
-
-// The steppers' own weights for scalar tolerances, set at every restart (and by CVODE after
-// every step), in one pass instead of four vector operations and a minimum: the same bits.
-inline int error_weights(N_Vector y, N_Vector weights, void* callback_data) {
-  const auto& c = *static_cast<const CallbackData*>(callback_data);
-  return scalar_tolerance_weights(y, c.relative_tolerance, c.absolute_tolerance, weights);
 }
 
 class OdeSolver {

@@ -9,7 +9,7 @@ namespace {
 
 // The plant's state vector, y = [q; qdot] of 12 coordinates: the loops below are instantiated
 // for this length too, fully unrolled and vectorized without the run-time trip count and alias
-// checks (the arithmetic per entry, and so every bit, is the same).
+// checks (the same arithmetic per entry).
 constexpr sunindextype kPlantStateLength = 24;
 
 // SUNDIALS lets the result be one of the operands. The element-wise loops read entry j of
@@ -27,24 +27,6 @@ void scale(realtype c, N_Vector x, N_Vector z) {
     scale_n<kPlantStateLength>(c, NV_DATA_S(x), NV_DATA_S(z));
   } else {
     scale_n<0>(c, NV_DATA_S(x), NV_DATA_S(z), n);
-  }
-}
-
-// z = a x + b y. SUNDIALS factors equal and opposite coefficients out, a (x + y) and
-// a (x - y); so does this, to round the same way. Its other special cases (a or b = +-1,
-// in place) are exact rewrites of a x + b y.
-void linear_sum(realtype a, N_Vector x, realtype b, N_Vector y, N_Vector z) {
-  const sunindextype n = NV_LENGTH_S(z);
-  const realtype* xd = NV_DATA_S(x);
-  const realtype* yd = NV_DATA_S(y);
-  realtype* zd = NV_DATA_S(z);
-  const bool unit = a == 1.0 || a == -1.0 || b == 1.0 || b == -1.0;
-  if (!unit && a == b) {
-    for (sunindextype j = 0; j < n; ++j) zd[j] = a * (xd[j] + yd[j]);
-  } else if (!unit && a == -b) {
-    for (sunindextype j = 0; j < n; ++j) zd[j] = a * (xd[j] - yd[j]);
-  } else {
-    for (sunindextype j = 0; j < n; ++j) zd[j] = a * xd[j] + b * yd[j];
   }
 }
 
@@ -89,30 +71,6 @@ int linear_combination(int nvec, realtype* c, N_Vector* x, N_Vector z) {
   return 0;
 }
 
-// z = |x|, z = 1 / x, z = x + b: the steps of SUNDIALS' own error weights. The steppers take
-// theirs from scalar_tolerance_weights (below) since ERKStepWFtolerances/CVodeWFtolerances; of
-// these, |x| and 1 / x remain in the initial-step bound of each run's first interval.
-void abs_value(N_Vector x, N_Vector z) {
-  const sunindextype n = NV_LENGTH_S(z);
-  const realtype* xd = NV_DATA_S(x);
-  realtype* zd = NV_DATA_S(z);
-  for (sunindextype j = 0; j < n; ++j) zd[j] = std::abs(xd[j]);
-}
-
-void inverse(N_Vector x, N_Vector z) {
-  const sunindextype n = NV_LENGTH_S(z);
-  const realtype* xd = NV_DATA_S(x);
-  realtype* zd = NV_DATA_S(z);
-  for (sunindextype j = 0; j < n; ++j) zd[j] = 1.0 / xd[j];
-}
-
-void add_constant(N_Vector x, realtype b, N_Vector z) {
-  const sunindextype n = NV_LENGTH_S(z);
-  const realtype* xd = NV_DATA_S(x);
-  realtype* zd = NV_DATA_S(z);
-  for (sunindextype j = 0; j < n; ++j) zd[j] = xd[j] + b;
-}
-
 // sqrt(sum (x_j w_j)^2 / n), the error norm of the step controllers.
 realtype wrms_norm(N_Vector x, N_Vector w) {
   const sunindextype n = NV_LENGTH_S(x);
@@ -126,35 +84,12 @@ realtype wrms_norm(N_Vector x, N_Vector w) {
   return std::sqrt(sum / static_cast<realtype>(n));
 }
 
-template <sunindextype length>
-void tolerance_weights_n(const realtype* yd, realtype rtol, realtype atol, realtype* wd,
-                         sunindextype n = length) {
-  if constexpr (length > 0) n = length;
-  for (sunindextype j = 0; j < n; ++j) wd[j] = 1.0 / (rtol * std::abs(yd[j]) + atol);
-}
-
 }  // namespace
-
-int scalar_tolerance_weights(N_Vector y, realtype rtol, realtype atol, N_Vector w) {
-  // Every denominator is >= atol: their check of the smallest can fail only when this one does.
-  if (!(rtol >= 0.0) || !(atol > 0.0)) return -1;
-  const sunindextype n = NV_LENGTH_S(w);
-  if (n == kPlantStateLength) {
-    tolerance_weights_n<kPlantStateLength>(NV_DATA_S(y), rtol, atol, NV_DATA_S(w));
-  } else {
-    tolerance_weights_n<0>(NV_DATA_S(y), rtol, atol, NV_DATA_S(w), n);
-  }
-  return 0;
-}
 
 void install_fast_serial_ops(N_Vector v) {
   v->ops->nvscale = &scale;
-  v->ops->nvlinearsum = &linear_sum;
   v->ops->nvlinearcombination = &linear_combination;
   v->ops->nvwrmsnorm = &wrms_norm;
-  v->ops->nvabs = &abs_value;
-  v->ops->nvinv = &inverse;
-  v->ops->nvaddconst = &add_constant;
 }
 
 }  // namespace dualcap::plant::detail

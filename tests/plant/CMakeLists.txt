@@ -8,7 +8,7 @@ dualcap_add_test(plant_model_tests
 dualcap_add_test(plant_integrator_tests
   SOURCES test_conservation.cpp test_integrator.cpp test_vector_ops.cpp
   LIBS dualcap::plant)
-# test_vector_ops.cpp checks the integrator's internal vector operations against SUNDIALS'.
+# test_vector_ops.cpp checks the integrator's own vector operations against SUNDIALS'.
 target_include_directories(plant_integrator_tests PRIVATE ${PROJECT_SOURCE_DIR}/plant/src)
 target_link_libraries(plant_integrator_tests PRIVATE dualcap_sundials)
 

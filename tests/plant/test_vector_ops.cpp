@@ -1,6 +1,5 @@
-// The integrator's replacement vector operations (plant/src/vector_ops.hpp) compute the same bits
-// as SUNDIALS' own serial ones, in every special case those take and with the result aliasing an
-// operand: replacing them must not change a single trajectory.
+// The integrator's own vector operations (plant/src/vector_ops.hpp) compute what SUNDIALS' serial
+// ones compute, bit for bit, with the result aliasing an operand too.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -61,27 +60,11 @@ class VectorOps : public ::testing::Test {
 };
 
 TEST_F(VectorOps, TheReplacementsAreInstalledAndInheritedByClones) {
-  EXPECT_NE(fast_template_->ops->nvlinearsum, stock_template_->ops->nvlinearsum);
-  EXPECT_EQ(f(0)->ops->nvlinearsum, fast_template_->ops->nvlinearsum);
+  EXPECT_NE(fast_template_->ops->nvscale, stock_template_->ops->nvscale);
+  EXPECT_EQ(f(0)->ops->nvscale, fast_template_->ops->nvscale);
+  EXPECT_EQ(f(0)->ops->nvlinearsum, stock_template_->ops->nvlinearsum);  // SUNDIALS' own
   EXPECT_NE(f(0)->ops->nvlinearcombination, nullptr);
   EXPECT_EQ(s(0)->ops->nvlinearcombination, nullptr);  // stock: N_VLinearCombination's fallback
-}
-
-TEST_F(VectorOps, LinearSumRoundsLikeSundialsInEverySpecialCase) {
-  // SUNDIALS branches on +-1, a == b, a == -b and on the result being an operand.
-  const std::array<std::array<double, 2>, 12> coefficients{{{1, 1}, {1, -1}, {-1, 1}, {1, 0.3},
-                                                            {0.3, 1}, {-1, 0.3}, {0.3, -1},
-                                                            {0.7, 0.7}, {0.7, -0.7}, {0.3, 0.9},
-                                                            {0.0, 0.5}, {-1, -1}}};
-  for (const auto& [a, b] : coefficients) {
-    N_VLinearSum(a, s(0), b, s(1), s(2));
-    N_VLinearSum(a, f(0), b, f(1), f(2));
-    N_VLinearSum(a, s(3), b, s(1), s(3));  // z == x
-    N_VLinearSum(a, f(3), b, f(1), f(3));
-    N_VLinearSum(a, s(0), b, s(4), s(4));  // z == y
-    N_VLinearSum(a, f(0), b, f(4), f(4));
-    expect_all_same("linear sum");
-  }
 }
 
 TEST_F(VectorOps, LinearCombinationRoundsLikeSundials) {
@@ -106,7 +89,7 @@ TEST_F(VectorOps, LinearCombinationRoundsLikeSundials) {
   }
 }
 
-TEST_F(VectorOps, ScaleNormAndErrorWeightOperationsMatch) {
+TEST_F(VectorOps, ScaleAndNormMatch) {
   for (const double c : {1.0, -1.0, 0.3}) {
     N_VScale(c, s(0), s(1));
     N_VScale(c, f(0), f(1));
@@ -115,30 +98,7 @@ TEST_F(VectorOps, ScaleNormAndErrorWeightOperationsMatch) {
     expect_all_same("scale");
   }
   EXPECT_EQ(N_VWrmsNorm(s(0), s(1)), N_VWrmsNorm(f(0), f(1)));
-  N_VAbs(s(3), s(4));
-  N_VAbs(f(3), f(4));
-  N_VAddConst(s(4), 1e-10, s(4));
-  N_VAddConst(f(4), 1e-10, f(4));
-  N_VInv(s(4), s(5));
-  N_VInv(f(4), f(5));
-  expect_all_same("error weights");
-  EXPECT_GT(N_VWrmsNorm(f(0), f(5)), 0.0);  // not vacuous: the operands are not all zero
-}
-
-TEST_F(VectorOps, ScalarToleranceWeightsAreTheSteppersFourOperationsInOnePass) {
-  // CVODE's and ARKODE's weights for scalar tolerances: |y|, times rtol, plus atol, inverted.
-  const double rtol = 1e-7;
-  const double atol = 1e-9;
-  N_VAbs(s(0), s(1));
-  N_VScale(rtol, s(1), s(1));
-  N_VAddConst(s(1), atol, s(1));
-  N_VInv(s(1), s(2));
-  ASSERT_EQ(detail::scalar_tolerance_weights(s(0), rtol, atol, s(3)), 0);
-  EXPECT_TRUE(same_bits(s(2), s(3)));
-  EXPECT_EQ(NV_Ith_S(s(3), 3), 1.0 / atol);  // y_3 = 0: the absolute tolerance alone
-  // Tolerances that could give a denominator <= 0 fail (theirs fail here too: y_3 = 0).
-  EXPECT_EQ(detail::scalar_tolerance_weights(s(0), rtol, 0.0, s(3)), -1);
-  EXPECT_EQ(detail::scalar_tolerance_weights(s(0), -rtol, atol, s(3)), -1);
+  EXPECT_GT(N_VWrmsNorm(f(0), f(1)), 0.0);  // not vacuous: the operands are not all zero
 }
 
 }  // namespace
