@@ -44,15 +44,16 @@ constexpr CommandSyntax kBenchSyntax{
     "the master (SystemSimulation, Gauss-Seidel), (b) the physics libraries coupled in-process at\n"
     "the same step and ordering, (c) the monolithic reference (contact inside the ODE, the\n"
     "accuracy table's tolerance). Runs on past the outcome so every path simulates the same\n"
-    "interval; (c) stops at 3.5 s, before Case 3's grasp (the closed contact inside its right-hand\n"
-    "side stalls the explicit solver at that tolerance). Reports the median wall time, the time per\n"
+    "interval; (c) stops at 1 s, before Case 3's fourth impact (the contact inside its right-hand\n"
+    "side stalls the explicit solver at that tolerance there). Reports the median wall time, the time per\n"
     "communication step, the real-time factor, the per-step ratios to (b) and (c), and the peak\n"
     "resident set size.",
     kBenchFlags};
 
-// Case 3's hands close on the target from about 3.35 s (the grasp); with the contact inside the
-// right-hand side the reference's ERK at 1e-11 then stalls (ARK_TOO_MUCH_WORK near 3.75 s).
-constexpr double kReferenceEnd = 3.5;
+// With the contact inside the right-hand side, the reference's ERK at 1e-11 stalls during Case
+// 3's fourth impact (ARK_TOO_MUCH_WORK at t = 1.265 s, also with 10^7 internal steps): it covers
+// the first three impacts, the interval `dualcap accuracy` compares over (1 s).
+constexpr double kReferenceEnd = 1.0;
 
 struct PathTiming {
   std::string name;
