@@ -6,6 +6,7 @@ add_library(dualcap_sweep STATIC
   src/parameter_table.cpp
   src/grid.cpp
   src/design.cpp
+  src/design_text.cpp
   src/monte_carlo.cpp
   src/shard.cpp
   src/run_engine.cpp
@@ -13,6 +14,7 @@ add_library(dualcap_sweep STATIC
   src/fmu_engine.cpp
   src/trajectory_csv.cpp
   src/sweep_table.cpp
+  src/row_check.cpp
   src/progress.cpp
   src/sweep_runner.cpp
   src/case_run.cpp

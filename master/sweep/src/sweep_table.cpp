@@ -76,6 +76,10 @@ SweepTable read_sweep_table(const std::filesystem::path& file) {
     table.dropped_partial_line = true;
   }
   const std::size_t complete = lines.size() - (table.dropped_partial_line ? 1 : 0);
+  if (table.dropped_partial_line) {
+    table.partial_line_number = lines.size();
+    table.partial_line = std::string(lines.back());
+  }
   table.header = std::string(lines[0]);
   const std::size_t columns = text::csv_fields(table.header).size();
   for (std::size_t i = 1; i < complete; ++i) {
@@ -84,7 +88,8 @@ SweepTable read_sweep_table(const std::filesystem::path& file) {
     const auto where = [&] { return file.string() + ":" + std::to_string(i + 1) + ": "; };
     const auto fields = text::csv_fields(line);
     if (fields.size() != columns) {
-      throw std::runtime_error(where() + std::to_string(fields.size()) + " fields, the header has " + std::to_string(columns));
+      throw std::runtime_error(where() + "run " + fields[0] + ": " + std::to_string(fields.size()) + " fields, the header has " +
+                               std::to_string(columns) + " (a cut or edited row)");
     }
     SweepRow row;
     const std::string& id = fields[0];
@@ -93,6 +98,7 @@ SweepTable read_sweep_table(const std::filesystem::path& file) {
       throw std::runtime_error(where() + "run id \"" + id + "\" is not a number");
     }
     row.line = std::string(line);
+    row.line_number = i + 1;
     table.rows.push_back(std::move(row));
   }
   return table;

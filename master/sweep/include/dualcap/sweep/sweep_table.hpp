@@ -36,18 +36,22 @@ struct RunRecord {
 
 struct SweepRow {
   std::size_t id = 0;
-  std::string line;  // as in the file
+  std::string line;          // as in the file
+  std::size_t line_number = 0;  // in the file (the header is line 1); 0 for a row made in code
 };
 
 struct SweepTable {
   std::string header;
   std::vector<SweepRow> rows;
   bool dropped_partial_line = false;  // the file ended inside a row (an interrupted write)
+  std::size_t partial_line_number = 0;  // that row's line
+  std::string partial_line;             // and its text
 };
 
 // Reads a sweep.csv: the header and every complete row; a last line without '\n' is a row cut
-// by an interruption and is dropped. std::runtime_error naming the file and line for a row whose
-// run id is not a number or whose field count differs from the header's.
+// by an interruption and is set aside (partial_line), for the reader to refuse or rerun
+// (row_check.hpp). std::runtime_error naming the file, line and run id for a row whose run id
+// is not a number or whose field count differs from the header's.
 [[nodiscard]] SweepTable read_sweep_table(const std::filesystem::path& file);
 
 // The fields of one sweep.csv line (the header or a row), quotes removed.
