@@ -2,7 +2,7 @@
 # test_sweep_cli runs the dualcap executable as a user does (and the figure scripts).
 dualcap_add_test(test_sweep
   SOURCES test_parameter_table.cpp test_grid.cpp test_shard.cpp test_monte_carlo.cpp
-          test_trajectory.cpp test_sweep_runner.cpp test_merge.cpp test_fmu_engine.cpp test_system_names.cpp
+          test_trajectory.cpp test_sweep_runner.cpp test_merge.cpp test_row_check.cpp test_fmu_engine.cpp test_system_names.cpp
           test_figures.cpp
           support.cpp
   LIBS dualcap::sweep)

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -125,6 +126,99 @@ bool python_has_matplotlib() {
   if (access("/usr/bin/python3", X_OK) != 0) return false;
   ScratchDir dir("python");
   return run_process("/usr/bin/python3", {"-c", "import matplotlib"}, dir.path()).exit_code == 0;
+}
+
+namespace {
+
+std::string csv_line(const std::vector<std::string>& fields) {
+  std::string line;
+  for (std::size_t i = 0; i < fields.size(); ++i) {
+    if (i > 0) line += ',';
+    if (fields[i].find_first_of(",\"") == std::string::npos) {
+      line += fields[i];
+      continue;
+    }
+    line += '"';
+    for (char c : fields[i]) line += c == '"' ? std::string("\"\"") : std::string(1, c);
+    line += '"';
+  }
+  return line;
+}
+
+// Line `i` of the table (0: the header) whose run id is `run`.
+std::size_t line_of(const std::vector<std::string>& lines, std::size_t run) {
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    if (csv_fields(lines[i])[0] == std::to_string(run)) return i;
+  }
+  throw std::runtime_error("no run " + std::to_string(run) + " in the table");
+}
+
+std::string joined(const std::vector<std::string>& lines) {
+  std::string text;
+  for (const std::string& line : lines) text += line + "\n";
+  return text;
+}
+
+}  // namespace
+
+std::string with_field(const std::string& table, std::size_t run, const std::string& column, const std::string& value) {
+  std::vector<std::string> lines = lines_of(table);
+  const std::vector<std::string> header = csv_fields(lines[0]);
+  const auto at = std::find(header.begin(), header.end(), column);
+  if (at == header.end()) throw std::runtime_error("no column " + column);
+  const std::size_t i = line_of(lines, run);
+  std::vector<std::string> fields = csv_fields(lines[i]);
+  fields[static_cast<std::size_t>(at - header.begin())] = value;
+  lines[i] = csv_line(fields);
+  return joined(lines);
+}
+
+std::vector<BadRow> bad_rows() {
+  const auto field = [](std::size_t run, std::string column, std::string value) {
+    return [=](const std::string& table) { return with_field(table, run, column, value); };
+  };
+  const auto capture = "run 3: ";
+  std::vector<BadRow> rows{
+      {"UnknownOutcome", 3, field(3, "outcome", "banana"), std::string(capture) + "outcome: \"banana\" is not capture, base_collision or escape"},
+      {"ReasonOfAnotherOutcome", 3, field(3, "reason_kind", "base_touched"),
+       std::string(capture) + "reason_kind: \"base_touched\" is not a reason for capture (grasp_held or simultaneous_touch)"},
+      {"UnknownReason", 3, field(3, "reason_kind", "held"), std::string(capture) + "reason_kind: \"held\" is not a reason for capture"},
+      {"ChangedSpeedRatio", 3, field(3, "controller.control.speed_ratio", "9"),
+       std::string(capture) + "controller.control.speed_ratio: 9, this sweep's design has 7"},
+      {"FailedWithAnOutcome", 3, field(3, "status", "failed"),
+       std::string(capture) + "outcome: \"capture\" with status failed: a failed run has no result"},
+      {"NaNInANumber", 3, field(3, "final_target_omega", "nan"), std::string(capture) + "final_target_omega: \"nan\" is not a finite number"},
+      {"InfInATime", 3, field(3, "end_time", "inf"), std::string(capture) + "end_time: \"inf\" is not a finite number"},
+      {"UnknownStatus", 3, field(3, "status", "done"), std::string(capture) + "status: \"done\" is neither ok nor failed"},
+      {"CaptureTimeOfAnEscape", 2, field(2, "capture_time", "0.3"), "run 2: capture_time: \"0.3\": only a capture has one (outcome escape)"},
+      {"ArmOfAReasonWithoutOne", 3, field(3, "arm", "1"), std::string(capture) + "arm: \"1\": 0 for "},
+      {"NegativeImpacts", 3, field(3, "impacts1", "-1"), std::string(capture) + "impacts1: \"-1\" is not a whole number >= 0"},
+      {"ErrorOfAFinishedRun", 3, field(3, "error", "boom"), std::string(capture) + "error: \"boom\": a run with status ok has no error"},
+      {"RunTwice", 3,
+       [](const std::string& table) {
+         std::vector<std::string> lines = lines_of(table);
+         lines.push_back(lines[line_of(lines, 3)]);
+         return joined(lines);
+       },
+       std::string(capture) + "run_id: also on line"},
+      {"CutLastRow", 0,
+       [](const std::string& table) {
+         const std::string whole = table.substr(0, table.size() - 1);
+         return whole.substr(0, whole.rfind('\n') + 1 + 12);
+       },
+       "row: cut short", true},
+  };
+  return rows;
+}
+
+void PrintTo(const BadRow& row, std::ostream* os) { *os << row.name; }
+
+std::map<std::string, std::string> snapshot(const std::filesystem::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {
+    if (entry.is_regular_file()) files[entry.path().lexically_relative(dir).string()] = read_text(entry.path());
+  }
+  return files;
 }
 
 }  // namespace dualcap::sweep::support

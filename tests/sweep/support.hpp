@@ -1,9 +1,12 @@
 // Helpers of the sweep tests: scratch directories, files as text, small sweeps, processes.
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -41,6 +44,23 @@ constexpr const char* kSmallGrid =
     "controller.control.speed_ratio = 1:7:6\n"
     "V_h = 0.1, 0.25   # m/s\n";
 constexpr double kSmallEndTime = 0.3;
+
+// A sweep.csv with one row that no sweep writes (as a person or a tool might leave it), and the
+// words of the refusal every reader (merge, --resume, the reproduction's report) gives it.
+struct BadRow {
+  std::string name;
+  std::size_t run = 0;  // the run whose row is bad (the last row's for a cut one)
+  std::function<std::string(const std::string& table)> edit;
+  std::string message;
+  bool resume_reruns = false;  // a cut last row: --resume's repair, which reruns it
+};
+void PrintTo(const BadRow& row, std::ostream* os);  // its name, in gtest's messages
+// One of each class, on the small sweep's rows (run 3 a capture, run 2 an escape).
+std::vector<BadRow> bad_rows();
+// The table with field `column` of run `run` set to `value` (the row rewritten as CSV).
+std::string with_field(const std::string& table, std::size_t run, const std::string& column, const std::string& value);
+// Every file under `dir` with its content: what a refusal must leave as it was.
+std::map<std::string, std::string> snapshot(const std::filesystem::path& dir);
 
 SweepSettings small_sweep(const std::filesystem::path& out, unsigned jobs, const std::string& grid = kSmallGrid);
 

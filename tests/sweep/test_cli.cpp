@@ -180,6 +180,35 @@ TEST(SweepCommand, SweepsAGridShardsItAndMergesTheShards) {
   }
 }
 
+// A row no sweep writes: merge and --resume refuse it in one line naming the file, the line, the
+// run and the field, exit 2, and change no file.
+TEST(SweepCommand, MergeAndResumeRefuseABadRowInOneLine) {
+  ScratchDir dir("sweep-cli-rows");
+  support::write_text(dir / "small.grid", support::kSmallGrid);
+  const std::vector<std::string> sweep{"sweep", "--grid", "small.grid", "--set", "run.end_time=0.3", "--progress", "none"};
+  for (const char* shard : {"1/2", "2/2"}) {
+    std::vector<std::string> words = sweep;
+    words.insert(words.end(), {"--shard", shard, "--out", std::string("shard") + shard[0]});
+    ASSERT_EQ(run_dualcap(words, dir.path()).exit_code, 0);
+  }
+  const auto table = dir / "shard1" / "sweep.csv";  // runs 0, 2, 4, 6
+  support::write_text(table, support::with_field(support::read_text(table), 2, "outcome", "banana"));
+  const auto before = support::snapshot(dir.path());
+  const auto merged = run_dualcap({"merge", "merged/sweep.csv", "shard1/sweep.csv", "shard2/sweep.csv"}, dir.path());
+  EXPECT_EQ(merged.exit_code, 2);
+  EXPECT_EQ(merged.err,
+            "dualcap merge: error: shard1/sweep.csv:3: run 2: outcome: \"banana\" is not capture, base_collision or escape "
+            "(status ok)\n");
+  std::vector<std::string> resume = sweep;
+  resume.insert(resume.end(), {"--shard", "1/2", "--out", "shard1", "--resume"});
+  const auto resumed = run_dualcap(resume, dir.path());
+  EXPECT_EQ(resumed.exit_code, 2);
+  EXPECT_EQ(resumed.err,
+            "dualcap sweep: error: shard1/sweep.csv:3: run 2: outcome: \"banana\" is not capture, base_collision or escape "
+            "(status ok)\n");
+  EXPECT_EQ(support::snapshot(dir.path()), before);
+}
+
 TEST(SweepCommand, RefusesBadOptions) {
   ScratchDir dir("sweep-cli");
   const auto shard = run_dualcap({"sweep", "--shard", "3/2"}, dir.path());

@@ -80,6 +80,6 @@ TEST_F(Merge, WithoutManifestsTheExpectedCountComesFromTheCaller) {
   for (std::size_t k = 1; k <= 3; ++k) std::filesystem::remove(dir_ / ("shard" + std::to_string(k)) / "sweep.json");
   const MergeReport guessed = merge_tables(dir_ / "a.csv", Paths{shards_[0], shards_[1], shards_[2]});
   EXPECT_EQ(guessed.expected_runs, 8u);
-  EXPECT_EQ(guessed.notes.size(), 1u);
+  EXPECT_EQ(guessed.notes.size(), 2u);  // the ids, and the parameter columns, unchecked against a design
   EXPECT_THROW((void)merge_tables(dir_ / "b.csv", Paths{shards_[0], shards_[1], shards_[2]}, 9), std::invalid_argument);
 }

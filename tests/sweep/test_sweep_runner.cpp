@@ -169,7 +169,7 @@ TEST(Sweep, ResumeRefusesAnotherSweepsDirectory) {
     (void)run_sweep(same);
     ADD_FAILURE() << "resumed a table with foreign rows";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("run 3: controller.control.tracking_angle = 70, this sweep has 65"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("sweep.csv:5: run 3: controller.control.tracking_angle: 70, this sweep's design has 65"), std::string::npos) << e.what();
   }
 }
 

@@ -1,10 +1,14 @@
 #include "dualcap/sweep/merge.hpp"
 
 #include <map>
+#include <memory>
 #include <regex>
+#include <string_view>
 #include <stdexcept>
 
 #include "dualcap/master/io/atomic_file.hpp"
+#include "dualcap/sweep/design_text.hpp"
+#include "dualcap/sweep/row_check.hpp"
 #include "dualcap/sweep/sweep_table.hpp"
 #include "text.hpp"
 
@@ -15,7 +19,19 @@ struct Manifest {
   std::filesystem::path file;
   std::string without_shard;  // the text with the shard line blanked, to compare sweeps
   std::size_t total_runs = 0;
+  std::shared_ptr<const Design> design;  // read back from its "design" line
 };
+
+// A JSON string's content (scenario::json_quoted's escapes of " and \ undone; a design's text has
+// no control characters).
+std::string json_unquoted(std::string_view quoted) {
+  std::string text;
+  for (std::size_t i = 0; i < quoted.size(); ++i) {
+    if (quoted[i] == '\\' && i + 1 < quoted.size()) ++i;
+    text += quoted[i];
+  }
+  return text;
+}
 
 const std::regex& shard_line() {
   static const std::regex pattern(R"re("shard": "[0-9]+/[0-9]+")re");
@@ -33,6 +49,13 @@ std::optional<Manifest> read_manifest(const std::filesystem::path& table) {
   static const std::regex total(R"re("total_runs": ([0-9]+))re");
   if (!std::regex_search(content, match, total)) throw std::invalid_argument(file.string() + ": no total_runs");
   m.total_runs = std::stoull(match[1].str());
+  static const std::regex design(R"re("design": "((?:[^"\\]|\\.)*)")re");
+  if (!std::regex_search(content, match, design)) throw std::invalid_argument(file.string() + ": no design");
+  try {
+    m.design = design_from_description(json_unquoted(match[1].str()));
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(file.string() + ": " + e.what());
+  }
   return m;
 }
 
@@ -62,12 +85,10 @@ MergeReport merge_tables(const std::filesystem::path& out, std::span<const std::
   std::map<std::size_t, std::size_t> owner;  // run id -> shard index
   std::optional<Manifest> first_manifest;
   std::size_t without_manifest = 0;
+  std::vector<SweepTable> tables;
   for (std::size_t f = 0; f < shards.size(); ++f) {
     const std::filesystem::path& file = shards[f];
-    SweepTable table = read_sweep_table(file);
-    if (table.dropped_partial_line) {
-      throw std::invalid_argument(file.string() + ": ends inside a row (an interrupted shard): resume it first");
-    }
+    SweepTable& table = tables.emplace_back(read_sweep_table(file));
     if (f == 0) {
       header = table.header;
     } else if (table.header != header) {
@@ -82,7 +103,14 @@ MergeReport merge_tables(const std::filesystem::path& out, std::span<const std::
     } else {
       ++without_manifest;
     }
-    for (SweepRow& row : table.rows) {
+  }
+  // Every row as a sweep writes it, its parameters those sweep.json's design gives its run id.
+  for (std::size_t f = 0; f < shards.size(); ++f) {
+    check_rows(tables[f], shards[f], {.design = first_manifest ? first_manifest->design.get() : nullptr});
+  }
+  for (std::size_t f = 0; f < shards.size(); ++f) {
+    const std::filesystem::path& file = shards[f];
+    for (SweepRow& row : tables[f].rows) {
       const auto [it, inserted] = owner.emplace(row.id, f);
       if (!inserted) {
         throw std::invalid_argument("run id " + std::to_string(row.id) + " is in both " + shards[it->second].string() + " and " +
@@ -101,6 +129,7 @@ MergeReport merge_tables(const std::filesystem::path& out, std::span<const std::
     report.expected_runs = owner.empty() ? 0 : owner.rbegin()->first + 1;
     report.notes.push_back("no sweep.json beside the shards and no --expect: ids checked up to the largest found only");
   }
+  if (!first_manifest) report.notes.push_back("no sweep.json beside the shards: parameter columns checked to be numbers, not against the design");
   if (!owner.empty() && owner.rbegin()->first >= report.expected_runs) {
     throw std::invalid_argument("run id " + std::to_string(owner.rbegin()->first) + " is beyond the sweep's " +
                                 std::to_string(report.expected_runs) + " runs");

@@ -18,6 +18,7 @@
 #include <utility>
 
 #include "dualcap/master/io/atomic_file.hpp"
+#include "dualcap/sweep/row_check.hpp"
 #include "dualcap/sweep/sweep_table.hpp"
 #include "dualcap/scenario/run_summary.hpp"
 #include "text.hpp"
@@ -58,26 +59,15 @@ void check_manifest(const std::filesystem::path& file, const std::string& expect
   if (content != expected) throw SweepDirectoryError(manifest_differs, file);
 }
 
-// The run ids the design gives the rows found, checked value by value: --resume into a
-// directory of another sweep would otherwise mix two sweeps in one table.
+// Every row as a sweep writes it, with the design's values for its run id, and a run of this
+// shard: --resume into a directory of another sweep, or onto an edited row, would otherwise mix
+// them into the table as results.
 void check_rows_belong(const SweepTable& table, const SweepSettings& s, const std::filesystem::path& file) {
-  const Design& design = *s.design;
-  std::vector<double> values(design.parameters().size());
-  std::unordered_set<std::size_t> seen;
+  check_rows(table, file, {.design = s.design.get(), .rerun_cut_last_row = true});
   for (const SweepRow& row : table.rows) {
-    const auto where = [&] { return file.string() + ": run " + std::to_string(row.id) + ": "; };
-    if (row.id >= design.size() || !s.shard.selects(row.id)) {
-      throw std::invalid_argument(where() + "not a run of this sweep (" + std::to_string(design.size()) + " runs, shard " +
-                                  s.shard.text() + ")");
-    }
-    if (!seen.insert(row.id).second) throw std::invalid_argument(where() + "appears twice");
-    design.values(row.id, values);
-    const auto fields = text::csv_fields(row.line);
-    for (std::size_t i = 0; i < values.size(); ++i) {
-      if (fields[i + 1] != text::number(values[i])) {
-        throw std::invalid_argument(where() + design.parameters()[i]->name + " = " + fields[i + 1] + ", this sweep has " +
-                                    text::number(values[i]));
-      }
+    if (!s.shard.selects(row.id)) {
+      throw std::invalid_argument(file.string() + ":" + std::to_string(row.line_number) + ": run " + std::to_string(row.id) +
+                                  ": run_id: not a run of shard " + s.shard.text());
     }
   }
 }
