@@ -7,8 +7,10 @@
 #include <ctime>
 #include <deque>
 #include <filesystem>
-#include <set>
 #include <memory>
+#include <set>
+#include <span>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -106,6 +108,7 @@ class FigureQueue {
 
 struct Plan {
   fs::path out;
+  std::string resume_command;  // this command to finish its sweeps: for a --report-only on unfinished ones
   std::shared_ptr<const sweep::Design> design;
   EngineChoice engine;
   unsigned jobs = 0;
@@ -126,6 +129,33 @@ sweep::SweepSettings sweep_settings(const Plan& plan, const fs::path& dir, std::
   return settings;
 }
 
+// A sweep's results, checked against the design it ran (sweep/row_check.hpp). --report-only
+// reads sweeps it did not run: one that is not finished is refused with the command that
+// finishes it, never reported as if its runs were the sweep's.
+reproduction::SweepResults read_results(const Plan& plan, const std::string& sweep, const sweep::Design& design) {
+  const fs::path table = plan.out / sweep / "sweep.csv";
+  try {
+    return reproduction::read_sweep_results(table, design);
+  } catch (const reproduction::IncompleteSweepError& e) {
+    throw std::invalid_argument(sweep + ": " + e.file().string() + " holds " + std::to_string(e.rows()) + " of the " +
+                                std::to_string(e.runs()) + " runs; --report-only reports finished sweeps only: finish them with `" +
+                                plan.resume_command + "`");
+  }
+}
+
+// `dualcap reproduce` with these words, --resume instead of --report-only.
+std::string resume_command(std::span<const std::string_view> words) {
+  std::string command = "dualcap reproduce";
+  for (std::string_view w : words) {
+    if (w == "--report-only" || w == "--resume") continue;
+    const bool plain = !w.empty() && w.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_./=,:+") ==
+                                         std::string_view::npos;
+    command += ' ';
+    command += plain ? std::string(w) : "'" + std::string(w) + "'";
+  }
+  return command + " --resume";
+}
+
 // The default reading's grid, each cell `draws` times under the start's uncertainty; the
 // per-cell sweep and its maps in DIR/probability/.
 reproduction::ProbabilityMaps run_probability_maps(const Plan& plan, const sweep::GridDesign& grid, std::size_t draws,
@@ -135,10 +165,9 @@ reproduction::ProbabilityMaps run_probability_maps(const Plan& plan, const sweep
   maps.per_cell = draws;
   maps.draws = reproduction::start_uncertainty_description();
   maps.directory = "probability";
+  const auto design = std::make_shared<sweep::PerCellDesign>(grid, reproduction::start_uncertainty(), draws, 1);
   if (!report_only) {
-    const sweep::SweepReport r = sweep::run_sweep(sweep_settings(
-        plan, dir,
-        std::make_shared<sweep::PerCellDesign>(grid, reproduction::start_uncertainty(), draws, 1)));
+    const sweep::SweepReport r = sweep::run_sweep(sweep_settings(plan, dir, design));
     if (!r.complete) throw std::runtime_error("probability maps: the sweep did not complete");
     maps.wall_seconds = r.wall_seconds;
     std::printf("reproduce: probability maps: %zu runs (%zu failed) in %.1f s with %u jobs\n", r.ran + r.already_done,
@@ -146,7 +175,7 @@ reproduction::ProbabilityMaps run_probability_maps(const Plan& plan, const sweep
     std::fflush(stdout);
     if (plan.figures) figures.draw("probability_maps.py", {r.table.string(), "--out", dir.string()}, "probability maps");
   }
-  maps.results = reproduction::read_sweep_results(dir / "sweep.csv");
+  maps.results = read_results(plan, "probability", *design);
   return maps;
 }
 
@@ -224,7 +253,7 @@ int reproduce_main(std::span<const std::string_view> words) {
   }
   const std::vector<reproduction::Variant> variants =
       reproduction::select_variants(args.value("--variants").value_or("all"));
-  Plan plan{args.value("--out").value_or("reproduction"), nullptr, engine_choice(args)};
+  Plan plan{args.value("--out").value_or("reproduction"), resume_command(words), nullptr, engine_choice(args)};
   const auto grid_file = args.value("--grid");
   const auto grid = std::make_shared<sweep::GridDesign>(grid_file ? sweep::read_grid_file(*grid_file) : sweep::paper_grid());
   plan.design = grid;
@@ -245,7 +274,7 @@ int reproduce_main(std::span<const std::string_view> words) {
   std::vector<reproduction::VariantResult> results;
   for (const reproduction::Variant& variant : variants) {
     const double wall = args.has("--report-only") ? 0.0 : run_variant(plan, variant, figures);
-    results.push_back(reproduction::evaluate(variant, reproduction::read_sweep_results(plan.out / variant.name / "sweep.csv"), wall));
+    results.push_back(reproduction::evaluate(variant, read_results(plan, variant.name, *grid), wall));
   }
   reproduction::ReportContext context{plan.engine.name, utc_now(),
                                       grid_file ? "the grid of " + *grid_file + " (" + grid->description() + ")"

@@ -167,3 +167,57 @@ TEST(ReproduceCommand, RefusesBadInputWithOneMessage) {
   EXPECT_NE(list.out.find("target_dx_m10mm"), std::string::npos);
   EXPECT_FALSE(std::filesystem::exists(dir / "o"));
 }
+
+// --report-only reports finished sweeps only: one cut short, or with a row no sweep writes, is
+// refused in one line that names the sweep and the fix, and REPRODUCTION.md is left as it was.
+TEST(ReproduceCommand, ReportOnlyRefusesAnUnfinishedOrSpoiledSweep) {
+  ScratchDir dir("reproduce-report-only");
+  support::write_text(dir / "two.grid",
+                      "controller.control.tracking_angle = 65\ncontroller.control.speed_ratio = 7\nV_h = 0.1, 0.25\n");
+  const std::vector<std::string> options{"--grid", "two.grid", "--variants", "baseline", "--engine", "direct",
+                                         "--no-probability-maps", "--out", "out"};
+  std::vector<std::string> words{"reproduce", "--no-cases", "--no-figures", "--progress", "none"};
+  words.insert(words.end(), options.begin(), options.end());
+  ASSERT_EQ(run_dualcap(words, dir.path()).exit_code, 0);
+  const auto table = dir / "out" / "table2" / "sweep.csv";
+  const std::string full = support::read_text(table);
+  std::vector<std::string> report_only{"reproduce", "--report-only"};
+  report_only.insert(report_only.end(), options.begin(), options.end());
+
+  // One of the two runs (an interrupted sweep): refused, with the command that finishes it.
+  const auto lines = support::lines_of(full);
+  support::write_text(table, lines[0] + "\n" + lines[1] + "\n");
+  auto before = support::snapshot(dir.path());
+  const auto partial = run_dualcap(report_only, dir.path());
+  EXPECT_EQ(partial.exit_code, 2);
+  const std::string resume =
+      "dualcap reproduce --grid two.grid --variants baseline --engine direct --no-probability-maps --out out --resume";
+  EXPECT_EQ(partial.err, "dualcap reproduce: error: table2: out/table2/sweep.csv holds 1 of the 2 runs; --report-only reports "
+                         "finished sweeps only: finish them with `" + resume + "`\n");
+  EXPECT_EQ(support::snapshot(dir.path()), before);
+
+  // A cut last row: refused as such, not reported as one run fewer.
+  support::write_text(table, full.substr(0, full.size() - 10));
+  before = support::snapshot(dir.path());
+  const auto cut = run_dualcap(report_only, dir.path());
+  EXPECT_EQ(cut.exit_code, 2);
+  EXPECT_NE(cut.err.find("out/table2/sweep.csv:3: run 1: row: cut short"), std::string::npos) << cut.err;
+  EXPECT_EQ(support::snapshot(dir.path()), before);
+
+  // A row with an outcome no rule gives.
+  support::write_text(table, support::with_field(full, 1, "outcome", "banana"));
+  before = support::snapshot(dir.path());
+  const auto banana = run_dualcap(report_only, dir.path());
+  EXPECT_EQ(banana.exit_code, 2);
+  EXPECT_EQ(banana.err, "dualcap reproduce: error: out/table2/sweep.csv:3: run 1: outcome: \"banana\" is not capture, "
+                        "base_collision or escape (status ok)\n");
+  EXPECT_EQ(support::snapshot(dir.path()), before);
+
+  // The fix the refusal names finishes the sweep, and the report is written from both runs.
+  support::write_text(table, lines[0] + "\n" + lines[1] + "\n");
+  std::vector<std::string> fix{"reproduce", "--no-cases", "--no-figures", "--progress", "none", "--resume"};
+  fix.insert(fix.end(), options.begin(), options.end());
+  ASSERT_EQ(run_dualcap(fix, dir.path()).exit_code, 0);
+  EXPECT_EQ(support::without_wall_time(support::read_text(table)), support::without_wall_time(full));
+  EXPECT_EQ(run_dualcap(report_only, dir.path()).exit_code, 0);
+}

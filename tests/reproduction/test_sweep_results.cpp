@@ -2,10 +2,12 @@
 // and files that are not a finished sweep refused with the file and the reason.
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <stdexcept>
 #include <string>
 
 #include "dualcap/reproduction/sweep_results.hpp"
+#include "dualcap/sweep/row_check.hpp"
 #include "support.hpp"
 
 using namespace dualcap;
@@ -42,7 +44,7 @@ TEST(SweepResults, RefusesWhatIsNotASweepTable) {
     try {
       (void)read_sweep_results(dir / "sweep.csv");
       ADD_FAILURE() << "accepted: " << text;
-    } catch (const std::runtime_error& e) {
+    } catch (const std::exception& e) {  // runtime_error for the header, sweep::RowError for a row
       EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
       EXPECT_NE(std::string(e.what()).find("sweep.csv"), std::string::npos) << e.what();
     }
@@ -52,15 +54,77 @@ TEST(SweepResults, RefusesWhatIsNotASweepTable) {
       "decided_time,end_time,impacts1,impacts2,final_target_omega,final_base_omega,max_normal_force,status,error,"
       "wall_time\n";
   expect_refusal("run_id,contact.contact.friction,outcome\n0,0.1,capture\n", "no column controller.control.tracking_angle");
-  expect_refusal(header + "0,65,7,0.25,captured,grasp_held,0,\"x\",0.1,0.1,0.1,1,1,3,0,1,ok,\"\",0.1\n", "unknown outcome");
+  expect_refusal(header + "0,65,7,0.25,captured,grasp_held,0,\"x\",0.1,0.1,0.1,1,1,3,0,1,ok,\"\",0.1\n",
+                 "outcome: \"captured\" is not capture, base_collision or escape");
   expect_refusal(header + "0,65,seven,0.25,capture,grasp_held,0,\"x\",0.1,0.1,0.1,1,1,3,0,1,ok,\"\",0.1\n",
                  "controller.control.speed_ratio");
   expect_refusal(header + "0,65,7,0.25,capture,grasp_held,0,\"x\",0.1,0.1,0.1,one,1,3,0,1,ok,\"\",0.1\n", "impacts1");
-  expect_refusal(header + "0,65,7,0.25,capture,held,0,\"x\",0.1,0.1,0.1,1,1,3,0,1,ok,\"\",0.1\n", "unknown reason_kind");
+  expect_refusal(header + "0,65,7,0.25,capture,held,0,\"x\",0.1,0.1,0.1,1,1,3,0,1,ok,\"\",0.1\n",
+                 "reason_kind: \"held\" is not a reason for capture");
   EXPECT_THROW((void)read_sweep_results(dir / "missing.csv"), std::runtime_error);
   // A failed run is read as failed, without its empty result fields.
   support::write_text(dir / "sweep.csv", header + "0,65,7,0.25,,,,\"\",,,,,,,,,failed,\"boom\",0.1\n");
   const SweepResults failed = read_sweep_results(dir / "sweep.csv");
   ASSERT_EQ(failed.runs.size(), 1u);
   EXPECT_TRUE(failed.runs[0].failed);
+}
+
+namespace {
+
+// The small sweep, made once; each test spoils a copy of its table.
+class BadRowsReport : public ::testing::TestWithParam<support::BadRow> {
+ protected:
+  static void SetUpTestSuite() {
+    pristine_ = std::make_unique<ScratchDir>("report-rows-pristine");
+    (void)sweep::run_sweep(support::small_sweep(*pristine_ / "sweep", 2));
+  }
+  static void TearDownTestSuite() { pristine_.reset(); }
+  void SetUp() override { std::filesystem::copy(pristine_->path(), dir_.path(), std::filesystem::copy_options::recursive); }
+
+  static inline std::unique_ptr<ScratchDir> pristine_;
+  ScratchDir dir_{"report-rows"};
+  const sweep::GridDesign design_{sweep::parse_grid(support::kSmallGrid, "grid")};
+};
+
+}  // namespace
+
+// The report's reader refuses each bad row with the file, line, run and field, in one line.
+TEST_P(BadRowsReport, TheReaderRefusesTheTable) {
+  const auto table = dir_ / "sweep" / "sweep.csv";
+  ASSERT_NO_THROW((void)read_sweep_results(table, design_));
+  support::write_text(table, GetParam().edit(support::read_text(table)));
+  const auto before = support::snapshot(dir_.path());
+  try {
+    (void)read_sweep_results(table, design_);
+    ADD_FAILURE() << "accepted";
+  } catch (const sweep::RowError& e) {
+    const std::string text = e.what();
+    EXPECT_EQ(text.rfind(table.string() + ":", 0), 0u) << text;
+    EXPECT_NE(text.find(GetParam().message), std::string::npos) << text;
+    EXPECT_EQ(text.find('\n'), std::string::npos) << text;
+  }
+  EXPECT_EQ(support::snapshot(dir_.path()), before);
+}
+
+INSTANTIATE_TEST_SUITE_P(EachClass, BadRowsReport, ::testing::ValuesIn(support::bad_rows()),
+                         [](const ::testing::TestParamInfo<support::BadRow>& info) { return info.param.name; });
+
+// A sweep with fewer rows than its design is not reported as the sweep.
+TEST_F(BadRowsReport, AnIncompleteSweepIsRefused) {
+  const auto table = dir_ / "sweep" / "sweep.csv";
+  auto lines = support::lines_of(support::read_text(table));
+  lines.resize(1 + 3);  // the header and 3 of the 8 runs
+  std::string text;
+  for (const std::string& line : lines) text += line + "\n";
+  support::write_text(table, text);
+  try {
+    (void)read_sweep_results(table, design_);
+    ADD_FAILURE() << "accepted";
+  } catch (const IncompleteSweepError& e) {
+    EXPECT_EQ(e.rows(), 3u);
+    EXPECT_EQ(e.runs(), 8u);
+    EXPECT_EQ(std::string(e.what()), table.string() + " holds 3 of the 8 runs of its sweep: finish the sweep before reporting on it");
+  }
+  // Without the design only the rows are checked.
+  EXPECT_EQ(read_sweep_results(table).runs.size(), 3u);
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "dualcap/sweep/row_check.hpp"
 #include "dualcap/sweep/sweep_table.hpp"
 
 namespace dualcap::reproduction {
@@ -60,9 +61,13 @@ std::optional<RunResult> SweepResults::at(double tracking_angle_deg, double spee
   return std::nullopt;
 }
 
-SweepResults read_sweep_results(const std::filesystem::path& table) {
+namespace {
+
+SweepResults read_table(const std::filesystem::path& table, const sweep::Design* design) {
   const sweep::SweepTable file = sweep::read_sweep_table(table);
   const Columns c = find_columns(sweep::split_fields(file.header), table.string());
+  sweep::check_rows(file, table, {.design = design});
+  if (design && file.rows.size() != design->size()) throw IncompleteSweepError(table, file.rows.size(), design->size());
   SweepResults results;
   results.runs.reserve(file.rows.size());
   for (const sweep::SweepRow& row : file.rows) {
@@ -91,6 +96,21 @@ SweepResults read_sweep_results(const std::filesystem::path& table) {
     results.runs.push_back(std::move(r));
   }
   return results;
+}
+
+}  // namespace
+
+IncompleteSweepError::IncompleteSweepError(std::filesystem::path file, std::size_t rows, std::size_t runs)
+    : std::runtime_error(file.string() + " holds " + std::to_string(rows) + " of the " + std::to_string(runs) +
+                         " runs of its sweep: finish the sweep before reporting on it"),
+      file_(std::move(file)),
+      rows_(rows),
+      runs_(runs) {}
+
+SweepResults read_sweep_results(const std::filesystem::path& table) { return read_table(table, nullptr); }
+
+SweepResults read_sweep_results(const std::filesystem::path& table, const sweep::Design& design) {
+  return read_table(table, &design);
 }
 
 }  // namespace dualcap::reproduction

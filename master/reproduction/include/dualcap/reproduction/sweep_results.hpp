@@ -4,12 +4,15 @@
 
 #include <array>
 #include <filesystem>
+#include <cstddef>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "dualcap/scenario/outcome.hpp"
+#include "dualcap/sweep/design.hpp"
 
 namespace dualcap::reproduction {
 
@@ -37,8 +40,28 @@ struct SweepResults {
 // nullopt for a text that is none of capture, base_collision, escape, undecided.
 [[nodiscard]] std::optional<scenario::Outcome> parse_outcome(std::string_view text);
 
-// std::runtime_error naming the file (and line) for a missing file, a header without the three
-// swept parameters or the result columns, or a row that does not parse.
+// A sweep.csv with fewer runs than its design: a sweep interrupted or still running, whose
+// counts would be reported as the sweep's. The text says so in the library's words; a front end
+// names its own fix (the CLI: the resume command).
+class IncompleteSweepError : public std::runtime_error {
+ public:
+  IncompleteSweepError(std::filesystem::path file, std::size_t rows, std::size_t runs);
+  [[nodiscard]] const std::filesystem::path& file() const noexcept { return file_; }
+  [[nodiscard]] std::size_t rows() const noexcept { return rows_; }
+  [[nodiscard]] std::size_t runs() const noexcept { return runs_; }
+
+ private:
+  std::filesystem::path file_;
+  std::size_t rows_, runs_;
+};
+
+// std::runtime_error naming the file (and line) for a missing file or a header without the three
+// swept parameters or the result columns; sweep::RowError (std::invalid_argument) for a row that
+// is not one a sweep writes (sweep/row_check.hpp: outcome, reason, status, numbers, a cut row).
 [[nodiscard]] SweepResults read_sweep_results(const std::filesystem::path& table);
+
+// The same, for the sweep of `design`: the header and every row's parameters must be the
+// design's, and every run of it must be there (IncompleteSweepError otherwise).
+[[nodiscard]] SweepResults read_sweep_results(const std::filesystem::path& table, const sweep::Design& design);
 
 }  // namespace dualcap::reproduction
