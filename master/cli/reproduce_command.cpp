@@ -38,7 +38,7 @@ constexpr std::array kReproduceFlags{
     kSystemFlag,
     Flag{"--grid", "FILE", Arity::One, "sweep this theta_h x K_h x V_h grid instead of the paper's 660 runs"},
     Flag{"--resume", "", Arity::Switch, "finish the sweeps already in DIR instead of refusing a used directory"},
-    Flag{"--report-only", "", Arity::Switch, "run nothing: write REPRODUCTION.md from the sweep.csv files in DIR"},
+    Flag{"--report-only", "", Arity::Switch, "run nothing: write REPRODUCTION.md from the finished sweeps in DIR (an unfinished one is refused)"},
     Flag{"--no-cases", "", Arity::Switch, "skip Cases 1-3 (their figures)"},
     Flag{"--no-figures", "", Arity::Switch, "no outcome maps and case figures"},
     Flag{"--draws", "N", Arity::One, "probability maps: runs per grid cell under the start's uncertainty (default 16)"},
@@ -148,10 +148,24 @@ std::string resume_command(std::span<const std::string_view> words) {
   std::string command = "dualcap reproduce";
   for (std::string_view w : words) {
     if (w == "--report-only" || w == "--resume") continue;
+    // Quoted for a shell when it holds anything but these (a path with a space, say).
     const bool plain = !w.empty() && w.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_./=,:+") ==
                                          std::string_view::npos;
+    // Appended piece by piece (GCC 12 warns falsely on "'" + std::string at -O2: PR 105329).
     command += ' ';
-    command += plain ? std::string(w) : "'" + std::string(w) + "'";
+    if (plain) {
+      command += w;
+      continue;
+    }
+    command += '\'';
+    for (char c : w) {
+      if (c == '\'') {
+        command += "'\\''";
+      } else {
+        command += c;
+      }
+    }
+    command += '\'';
   }
   return command + " --resume";
 }

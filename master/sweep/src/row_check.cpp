@@ -128,7 +128,7 @@ class RowChecker {
     const bool names_arm = r == Reason::arm_singular || r == Reason::arm_cannot_reach;
     const std::string& a = result(arm);
     if (names_arm ? (a != "1" && a != "2") : a != "0") {
-      fail(name(arm), quoted(a) + ": " + (names_arm ? "1 or 2 for " : "0 for ") + result(reason_kind));
+      fail(name(arm), quoted(a) + ": " + result(reason_kind) + (names_arm ? " names arm 1 or 2" : " names no arm (0)"));
     }
     if (o == Outcome::capture) {
       if (result(capture_time) != result(decided_time)) {
