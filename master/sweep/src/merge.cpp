@@ -3,8 +3,8 @@
 #include <map>
 #include <memory>
 #include <regex>
-#include <string_view>
 #include <stdexcept>
+#include <string_view>
 
 #include "dualcap/master/io/atomic_file.hpp"
 #include "dualcap/sweep/design_text.hpp"

@@ -3,8 +3,8 @@
 #pragma once
 
 #include <array>
-#include <filesystem>
 #include <cstddef>
+#include <filesystem>
 #include <optional>
 #include <stdexcept>
 #include <string>

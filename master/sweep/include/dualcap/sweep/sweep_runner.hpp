@@ -5,7 +5,9 @@
 //
 // OUT/sweep.json describes the sweep (engine, design, --set values, shard, number of runs);
 // --resume refuses a directory whose sweep.json or sweep.csv header differ from this sweep's,
-// or whose rows do not have this design's values for their run id.
+// or a row that is not one this sweep writes (row_check.hpp: this design's values for its run
+// id, a known outcome and reason, ...), before it writes anything; a last row cut by an
+// interruption is dropped and its run rerun.
 #pragma once
 
 #include <cstddef>

@@ -1,8 +1,8 @@
 // sweep.csv: one row per run, in the order runs finish while a sweep runs (each row flushed as
 // it is written), sorted by run id when the sweep ends. Columns:
-//   run_id, <one per design parameter>, outcome, reason, capture_time, decided_time, end_time,
-//   impacts1, impacts2, final_target_omega, final_base_omega, max_normal_force, status, error,
-//   wall_time
+//   run_id, <one per design parameter>, outcome, reason_kind, arm, reason, capture_time,
+//   decided_time, end_time, impacts1, impacts2, final_target_omega, final_base_omega,
+//   max_normal_force, status, error, wall_time
 // outcome is capture | base_collision | escape (empty for a failed run), capture_time is empty
 // unless captured, status is ok | failed with the error in words; reason and error are quoted.
 // wall_time (s) is last: it is the only column that differs between two runs of one sweep.
