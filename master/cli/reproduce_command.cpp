@@ -7,8 +7,10 @@
 #include <ctime>
 #include <deque>
 #include <filesystem>
-#include <set>
 #include <memory>
+#include <set>
+#include <span>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -37,7 +39,7 @@ constexpr std::array kReproduceFlags{
     kStrictFlag,
     Flag{"--grid", "FILE", Arity::One, "sweep this theta_h x K_h x V_h grid instead of the paper's 660 runs"},
     Flag{"--resume", "", Arity::Switch, "finish the sweeps already in DIR instead of refusing a used directory"},
-    Flag{"--report-only", "", Arity::Switch, "run nothing: write REPRODUCTION.md from the sweep.csv files in DIR"},
+    Flag{"--report-only", "", Arity::Switch, "run nothing: write REPRODUCTION.md from the finished sweeps in DIR (an unfinished one is refused)"},
     Flag{"--no-cases", "", Arity::Switch, "skip Cases 1-3 (their figures)"},
     Flag{"--no-figures", "", Arity::Switch, "no outcome maps and case figures"},
     Flag{"--draws", "N", Arity::One, "probability maps: runs per grid cell under the start's uncertainty (default 16)"},
@@ -107,6 +109,7 @@ class FigureQueue {
 
 struct Plan {
   fs::path out;
+  std::string resume_command;  // this command to finish its sweeps: for a --report-only on unfinished ones
   std::shared_ptr<const sweep::Design> design;
   EngineChoice engine;
   unsigned jobs = 0;
@@ -127,6 +130,47 @@ sweep::SweepSettings sweep_settings(const Plan& plan, const fs::path& dir, std::
   return settings;
 }
 
+// A sweep's results, checked against the design it ran (sweep/row_check.hpp). --report-only
+// reads sweeps it did not run: one that is not finished is refused with the command that
+// finishes it, never reported as if its runs were the sweep's.
+reproduction::SweepResults read_results(const Plan& plan, const std::string& sweep, const sweep::Design& design) {
+  const fs::path table = plan.out / sweep / "sweep.csv";
+  try {
+    return reproduction::read_sweep_results(table, design);
+  } catch (const reproduction::IncompleteSweepError& e) {
+    throw std::invalid_argument(sweep + ": " + e.file().string() + " holds " + std::to_string(e.rows()) + " of the " +
+                                std::to_string(e.runs()) + " runs; --report-only reports finished sweeps only: finish them with `" +
+                                plan.resume_command + "`");
+  }
+}
+
+// `dualcap reproduce` with these words, --resume instead of --report-only.
+std::string resume_command(std::span<const std::string_view> words) {
+  std::string command = "dualcap reproduce";
+  for (std::string_view w : words) {
+    if (w == "--report-only" || w == "--resume") continue;
+    // Quoted for a shell when it holds anything but these (a path with a space, say).
+    const bool plain = !w.empty() && w.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_./=,:+") ==
+                                         std::string_view::npos;
+    // Appended piece by piece (GCC 12 warns falsely on "'" + std::string at -O2: PR 105329).
+    command += ' ';
+    if (plain) {
+      command += w;
+      continue;
+    }
+    command += '\'';
+    for (char c : w) {
+      if (c == '\'') {
+        command += "'\\''";
+      } else {
+        command += c;
+      }
+    }
+    command += '\'';
+  }
+  return command + " --resume";
+}
+
 // The default reading's grid, each cell `draws` times under the start's uncertainty; the
 // per-cell sweep and its maps in DIR/probability/.
 reproduction::ProbabilityMaps run_probability_maps(const Plan& plan, const sweep::GridDesign& grid, std::size_t draws,
@@ -136,10 +180,9 @@ reproduction::ProbabilityMaps run_probability_maps(const Plan& plan, const sweep
   maps.per_cell = draws;
   maps.draws = reproduction::start_uncertainty_description();
   maps.directory = "probability";
+  const auto design = std::make_shared<sweep::PerCellDesign>(grid, reproduction::start_uncertainty(), draws, 1);
   if (!report_only) {
-    const sweep::SweepReport r = sweep::run_sweep(sweep_settings(
-        plan, dir,
-        std::make_shared<sweep::PerCellDesign>(grid, reproduction::start_uncertainty(), draws, 1)));
+    const sweep::SweepReport r = sweep::run_sweep(sweep_settings(plan, dir, design));
     if (!r.complete) throw std::runtime_error("probability maps: the sweep did not complete");
     maps.wall_seconds = r.wall_seconds;
     std::printf("reproduce: probability maps: %zu runs (%zu failed) in %.1f s with %u jobs\n", r.ran + r.already_done,
@@ -147,7 +190,7 @@ reproduction::ProbabilityMaps run_probability_maps(const Plan& plan, const sweep
     std::fflush(stdout);
     if (plan.figures) figures.draw("probability_maps.py", {r.table.string(), "--out", dir.string()}, "probability maps");
   }
-  maps.results = reproduction::read_sweep_results(dir / "sweep.csv");
+  maps.results = read_results(plan, "probability", *design);
   return maps;
 }
 
@@ -225,7 +268,7 @@ int reproduce_main(std::span<const std::string_view> words) {
   }
   const std::vector<reproduction::Variant> variants =
       reproduction::select_variants(args.value("--variants").value_or("all"));
-  Plan plan{args.value("--out").value_or("reproduction"), nullptr, engine_choice(args)};
+  Plan plan{args.value("--out").value_or("reproduction"), resume_command(words), nullptr, engine_choice(args)};
   const auto grid_file = args.value("--grid");
   const auto grid = std::make_shared<sweep::GridDesign>(grid_file ? sweep::read_grid_file(*grid_file) : sweep::paper_grid());
   plan.design = grid;
@@ -243,7 +286,7 @@ int reproduce_main(std::span<const std::string_view> words) {
   std::vector<reproduction::VariantResult> results;
   for (const reproduction::Variant& variant : variants) {
     const double wall = args.has("--report-only") ? 0.0 : run_variant(plan, variant, figures);
-    results.push_back(reproduction::evaluate(variant, reproduction::read_sweep_results(plan.out / variant.name / "sweep.csv"), wall));
+    results.push_back(reproduction::evaluate(variant, read_results(plan, variant.name, *grid), wall));
   }
   reproduction::ReportContext context{plan.engine.name, utc_now(),
                                       grid_file ? "the grid of " + *grid_file + " (" + grid->description() + ")"

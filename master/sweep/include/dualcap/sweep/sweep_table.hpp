@@ -1,8 +1,8 @@
 // sweep.csv: one row per run, in the order runs finish while a sweep runs (each row flushed as
 // it is written), sorted by run id when the sweep ends. Columns:
-//   run_id, <one per design parameter>, outcome, reason, capture_time, decided_time, end_time,
-//   impacts1, impacts2, final_target_omega, final_base_omega, max_normal_force, status, error,
-//   wall_time
+//   run_id, <one per design parameter>, outcome, reason_kind, arm, reason, capture_time,
+//   decided_time, end_time, impacts1, impacts2, final_target_omega, final_base_omega,
+//   max_normal_force, status, error, wall_time
 // outcome is capture | base_collision | escape (empty for a failed run), capture_time is empty
 // unless captured, status is ok | failed with the error in words; reason and error are quoted.
 // wall_time (s) is last: it is the only column that differs between two runs of one sweep.
@@ -36,18 +36,22 @@ struct RunRecord {
 
 struct SweepRow {
   std::size_t id = 0;
-  std::string line;  // as in the file
+  std::string line;          // as in the file
+  std::size_t line_number = 0;  // in the file (the header is line 1); 0 for a row made in code
 };
 
 struct SweepTable {
   std::string header;
   std::vector<SweepRow> rows;
   bool dropped_partial_line = false;  // the file ended inside a row (an interrupted write)
+  std::size_t partial_line_number = 0;  // that row's line
+  std::string partial_line;             // and its text
 };
 
 // Reads a sweep.csv: the header and every complete row; a last line without '\n' is a row cut
-// by an interruption and is dropped. std::runtime_error naming the file and line for a row whose
-// run id is not a number or whose field count differs from the header's.
+// by an interruption and is set aside (partial_line), for the reader to refuse or rerun
+// (row_check.hpp). std::runtime_error naming the file, line and run id for a row whose run id
+// is not a number or whose field count differs from the header's.
 [[nodiscard]] SweepTable read_sweep_table(const std::filesystem::path& file);
 
 // The fields of one sweep.csv line (the header or a row), quotes removed.
