@@ -13,6 +13,7 @@
 #include "arguments.hpp"
 #include "spec_step_checks.hpp"
 #include "sweep_design_flags.hpp"
+#include "dualcap/master/io/signal_cleanup.hpp"
 #include "dualcap/sweep/figures.hpp"
 #include "dualcap/sweep/interruption.hpp"
 #include "dualcap/sweep/sweep_runner.hpp"
@@ -99,6 +100,9 @@ int sweep_main(std::span<const std::string_view> words) {
     settings.isolation = isolation_settings(args);
   } else if (args.has("--child-timeout")) {
     throw UsageError("--child-timeout goes with --isolate");
+  } else {
+    // An FMU that crashes in a worker thread takes the whole sweep with it; a child does not.
+    master::SignalCleanup::set_crash_advice("run the sweep with --isolate to keep going past a crashing FMU");
   }
 
   sweep::SweepReport r;

@@ -7,19 +7,30 @@
 #include <stdexcept>
 #include <utility>
 
+#include "dualcap/master/fmi/call_in_progress.hpp"
 #include "dualcap/master/fmi/errors.hpp"
+#include "dualcap/master/io/signal_cleanup.hpp"
 #include "dualcap/master/model/value_text.hpp"
 
 namespace dualcap::master {
 
+constinit thread_local FmiCall t_fmi_call{};
+
 struct Instance::LogContext {
   Logger logger;
   std::string name;
+  FmuIdentity identity;  // name and the FMU's model identifier, for the crash report
   fmi2::fmi2CallbackFunctions callbacks{};
   std::array<char, 2048> scratch{};
   std::array<char, 2048> last_error{};
   std::size_t last_error_length = 0;
 };
+
+template <typename Function, typename... Args>
+auto Instance::call(const char* name, Function function, Args... args) const {
+  const FmiCallScope in_call(log_->identity, name);
+  return function(args...);
+}
 
 namespace {
 
@@ -64,6 +75,10 @@ Instance::Instance(std::shared_ptr<const Fmu> fmu, std::string name, const Insta
     : fmu_(std::move(fmu)), f_(&fmu_->functions()), log_(std::make_unique<LogContext>()) {
   log_->logger = fmu_->logger();
   log_->name = std::move(name);
+  log_->identity = {log_->name.c_str(), fmu_->co_simulation().model_identifier.c_str()};
+  // The handlers that report an exit or a crash inside this instance's calls; usually already
+  // installed by the TempDir the FMU was unpacked into.
+  (void)SignalCleanup::install();
   log_->callbacks = {log_from_fmu, allocate_for_fmu, free_for_fmu, nullptr, log_.get()};
   const auto& cs = fmu_->co_simulation();
   if (fmu_->acquire_instance_slot() > 1 && cs.can_be_instantiated_only_once_per_process) {
@@ -72,7 +87,7 @@ Instance::Instance(std::shared_ptr<const Fmu> fmu, std::string name, const Insta
                     "\": the FMU can be instantiated only once per process");
   }
   const bool logging_on = options.logging_on.value_or(fmu_->logger().level() == LogLevel::Debug);
-  component_ = f_->instantiate(log_->name.c_str(), fmi2::fmi2CoSimulation, fmu_->model().guid.c_str(),
+  component_ = call("fmi2Instantiate", f_->instantiate, log_->name.c_str(), fmi2::fmi2CoSimulation, fmu_->model().guid.c_str(),
                                fmu_->resource_uri().c_str(), &log_->callbacks,
                                options.visible ? fmi2::fmi2True : fmi2::fmi2False,
                                logging_on ? fmi2::fmi2True : fmi2::fmi2False);
@@ -99,8 +114,8 @@ Instance::~Instance() {
   if (component_ == nullptr) return;
   // After fmi2Fatal the standard allows no further call at all: the instance is abandoned.
   if (phase_ == Phase::Fatal) return;
-  if (phase_ == Phase::Stepping || phase_ == Phase::StepDiscarded) f_->terminate(component_);
-  f_->freeInstance(component_);
+  if (phase_ == Phase::Stepping || phase_ == Phase::StepDiscarded) (void)call("fmi2Terminate", f_->terminate, component_);
+  call("fmi2FreeInstance", f_->freeInstance, component_);
   fmu_->release_instance_slot();
 }
 
@@ -129,100 +144,100 @@ void Instance::fail(fmi2::fmi2Status status, const char* function) {
 }
 
 void Instance::setup_experiment(double start, std::optional<double> stop, std::optional<double> tolerance) {
-  check(f_->setupExperiment(component_, tolerance ? fmi2::fmi2True : fmi2::fmi2False, tolerance.value_or(0.0),
-                            start, stop ? fmi2::fmi2True : fmi2::fmi2False, stop.value_or(0.0)),
-        "fmi2SetupExperiment");
+  check(call("fmi2SetupExperiment", f_->setupExperiment, component_, tolerance ? fmi2::fmi2True : fmi2::fmi2False, tolerance.value_or(0.0),
+                            start, stop ? fmi2::fmi2True : fmi2::fmi2False, stop.value_or(0.0)), "fmi2SetupExperiment");
 }
 
 void Instance::enter_initialization_mode() {
-  check(f_->enterInitializationMode(component_), "fmi2EnterInitializationMode");
+  check(call("fmi2EnterInitializationMode", f_->enterInitializationMode, component_), "fmi2EnterInitializationMode");
   phase_ = Phase::Initialization;
 }
 
 void Instance::exit_initialization_mode() {
-  check(f_->exitInitializationMode(component_), "fmi2ExitInitializationMode");
+  check(call("fmi2ExitInitializationMode", f_->exitInitializationMode, component_), "fmi2ExitInitializationMode");
   phase_ = Phase::Stepping;
 }
 
 void Instance::do_step(double current_communication_point, double step_size,
                        bool no_set_fmu_state_prior_to_current_point) {
-  const auto status = f_->doStep(component_, current_communication_point, step_size,
-                                 no_set_fmu_state_prior_to_current_point ? fmi2::fmi2True : fmi2::fmi2False);
+  const auto status = call("fmi2DoStep", f_->doStep, component_, current_communication_point, step_size,
+                           no_set_fmu_state_prior_to_current_point ? fmi2::fmi2True : fmi2::fmi2False);
   if (status == fmi2::fmi2OK || status == fmi2::fmi2Warning) [[likely]] {
     stepped_ = true;
     return;
   }
-  const std::string call = "fmi2DoStep(t=" + model::to_text(current_communication_point) +
+  const std::string what = "fmi2DoStep(t=" + model::to_text(current_communication_point) +
                            ", h=" + model::to_text(step_size) + ")";
   if (status != fmi2::fmi2Discard) {
     phase_ = status == fmi2::fmi2Fatal ? Phase::Fatal : Phase::Error;
-    throw FmiCallError(describe_failure(status, call), "fmi2DoStep", status);
+    throw FmiCallError(describe_failure(status, what), "fmi2DoStep", status);
   }
   phase_ = Phase::StepDiscarded;
-  std::string detail = describe_failure(status, call);
+  std::string detail = describe_failure(status, what);
   double last = current_communication_point;
-  if (f_->getRealStatus(component_, fmi2::fmi2LastSuccessfulTime, &last) == fmi2::fmi2OK) {
+  if (call("fmi2GetRealStatus", f_->getRealStatus, component_, fmi2::fmi2LastSuccessfulTime, &last) == fmi2::fmi2OK) {
     detail += "; last successful time " + model::to_text(last);
   }
   fmi2::fmi2Boolean terminated = fmi2::fmi2False;
-  if (f_->getBooleanStatus(component_, fmi2::fmi2Terminated, &terminated) == fmi2::fmi2OK && terminated) {
+  if (call("fmi2GetBooleanStatus", f_->getBooleanStatus, component_, fmi2::fmi2Terminated, &terminated) == fmi2::fmi2OK &&
+      terminated) {
     detail += "; the FMU asks to end the simulation";
   }
   throw FmiDiscard(detail, "fmi2DoStep", last);
 }
 
 void Instance::terminate() {
-  check(f_->terminate(component_), "fmi2Terminate");
+  check(call("fmi2Terminate", f_->terminate, component_), "fmi2Terminate");
   phase_ = Phase::Terminated;
 }
 
 void Instance::reset() {
-  check(f_->reset(component_), "fmi2Reset");
+  check(call("fmi2Reset", f_->reset, component_), "fmi2Reset");
   phase_ = Phase::Instantiated;
 }
 
 void Instance::get_real(std::span<const ValueReference> vr, std::span<fmi2::fmi2Real> values) {
   check_sizes(vr, values, "fmi2GetReal");
-  check(f_->getReal(component_, vr.data(), vr.size(), values.data()), "fmi2GetReal");
+  check(call("fmi2GetReal", f_->getReal, component_, vr.data(), vr.size(), values.data()), "fmi2GetReal");
 }
 void Instance::get_integer(std::span<const ValueReference> vr, std::span<fmi2::fmi2Integer> values) {
   check_sizes(vr, values, "fmi2GetInteger");
-  check(f_->getInteger(component_, vr.data(), vr.size(), values.data()), "fmi2GetInteger");
+  check(call("fmi2GetInteger", f_->getInteger, component_, vr.data(), vr.size(), values.data()), "fmi2GetInteger");
 }
 void Instance::get_boolean(std::span<const ValueReference> vr, std::span<fmi2::fmi2Boolean> values) {
   check_sizes(vr, values, "fmi2GetBoolean");
-  check(f_->getBoolean(component_, vr.data(), vr.size(), values.data()), "fmi2GetBoolean");
+  check(call("fmi2GetBoolean", f_->getBoolean, component_, vr.data(), vr.size(), values.data()), "fmi2GetBoolean");
 }
 void Instance::get_string(std::span<const ValueReference> vr, std::span<fmi2::fmi2String> values) {
   check_sizes(vr, values, "fmi2GetString");
-  check(f_->getString(component_, vr.data(), vr.size(), values.data()), "fmi2GetString");
+  check(call("fmi2GetString", f_->getString, component_, vr.data(), vr.size(), values.data()), "fmi2GetString");
 }
 void Instance::set_real(std::span<const ValueReference> vr, std::span<const fmi2::fmi2Real> values) {
   check_sizes(vr, values, "fmi2SetReal");
-  check(f_->setReal(component_, vr.data(), vr.size(), values.data()), "fmi2SetReal");
+  check(call("fmi2SetReal", f_->setReal, component_, vr.data(), vr.size(), values.data()), "fmi2SetReal");
 }
 void Instance::set_integer(std::span<const ValueReference> vr, std::span<const fmi2::fmi2Integer> values) {
   check_sizes(vr, values, "fmi2SetInteger");
-  check(f_->setInteger(component_, vr.data(), vr.size(), values.data()), "fmi2SetInteger");
+  check(call("fmi2SetInteger", f_->setInteger, component_, vr.data(), vr.size(), values.data()), "fmi2SetInteger");
 }
 void Instance::set_boolean(std::span<const ValueReference> vr, std::span<const fmi2::fmi2Boolean> values) {
   check_sizes(vr, values, "fmi2SetBoolean");
-  check(f_->setBoolean(component_, vr.data(), vr.size(), values.data()), "fmi2SetBoolean");
+  check(call("fmi2SetBoolean", f_->setBoolean, component_, vr.data(), vr.size(), values.data()), "fmi2SetBoolean");
 }
 void Instance::set_string(std::span<const ValueReference> vr, std::span<const fmi2::fmi2String> values) {
   check_sizes(vr, values, "fmi2SetString");
-  check(f_->setString(component_, vr.data(), vr.size(), values.data()), "fmi2SetString");
+  check(call("fmi2SetString", f_->setString, component_, vr.data(), vr.size(), values.data()), "fmi2SetString");
 }
 
 double Instance::last_successful_time() {
   double time = 0.0;
-  check(f_->getRealStatus(component_, fmi2::fmi2LastSuccessfulTime, &time), "fmi2GetRealStatus");
+  check(call("fmi2GetRealStatus", f_->getRealStatus, component_, fmi2::fmi2LastSuccessfulTime, &time), "fmi2GetRealStatus");
   return time;
 }
 
 bool Instance::terminated_by_fmu() {
   fmi2::fmi2Boolean terminated = fmi2::fmi2False;
-  check(f_->getBooleanStatus(component_, fmi2::fmi2Terminated, &terminated), "fmi2GetBooleanStatus");
+  check(call("fmi2GetBooleanStatus", f_->getBooleanStatus, component_, fmi2::fmi2Terminated, &terminated), "fmi2GetBooleanStatus");
   return terminated != fmi2::fmi2False;
 }
 

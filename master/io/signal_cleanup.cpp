@@ -1,6 +1,7 @@
 #include "dualcap/master/io/signal_cleanup.hpp"
 
 #include <dirent.h>
+#include <signal.h>
 #include <fcntl.h>
 #include <sys/syscall.h>
 #include <unistd.h>
@@ -12,6 +13,8 @@
 #include <cstring>
 #include <mutex>
 #include <string>
+
+#include "dualcap/master/fmi/call_in_progress.hpp"
 
 namespace dualcap::master {
 namespace {
@@ -25,12 +28,23 @@ struct Slot {
 };
 
 std::array<Slot, SignalCleanup::kMaxRegistered> g_slots;  // NOLINT: see the header
-// SIGHUP: a closed terminal or ssh session; SIGPIPE: a closed reader of standard output.
-constexpr std::array<int, 4> kSignals{SIGINT, SIGTERM, SIGHUP, SIGPIPE};
+// Children to end with the process (SignalTerminatedChild): 0 free, -1 claimed by a handler.
+std::array<std::atomic<pid_t>, SignalTerminatedChild::kMaxRegistered> g_children{};  // NOLINT: see the header
+std::atomic<const char*> g_crash_advice{nullptr};                                     // NOLINT: see the header
+
+// Signals that end the process on a user's or the system's request: cleaned up, then re-raised.
+// SIGHUP: a closed terminal or ssh session; SIGPIPE: a closed reader of standard output;
+// SIGQUIT: Ctrl-\ (its default still dumps core afterwards).
+constexpr std::array<int, 5> kSignals{SIGINT, SIGTERM, SIGHUP, SIGPIPE, SIGQUIT};
+// Faults, in dualcap or in an FMU it called: reported, cleaned up, then left to end the process.
+constexpr std::array<int, 5> kFatalSignals{SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT};
 std::array<struct sigaction, kSignals.size()> g_previous{};  // written once, before the handler is live
+std::array<struct sigaction, kFatalSignals.size()> g_previous_fatal{};
 std::once_flag g_install_once;
 
 static_assert(std::atomic<int>::is_always_lock_free, "the signal handler needs lock-free atomics");
+static_assert(std::atomic<pid_t>::is_always_lock_free, "the signal handler needs lock-free atomics");
+static_assert(std::atomic<const char*>::is_always_lock_free, "the signal handler needs lock-free atomics");
 
 // Removes the tree `name` under directory `parent`; async-signal-safe (raw syscalls, stack
 // buffers, bounded depth).
@@ -65,8 +79,8 @@ void remove_tree_at(int parent, const char* name, int depth) noexcept {
   unlinkat(parent, name, AT_REMOVEDIR);
 }
 
-extern "C" void remove_registered_and_reraise(int signal_number) {
-  const int saved_errno = errno;
+// Every registered tree removed, every registered child sent SIGTERM; async-signal-safe.
+void clean_up_registered() noexcept {
   for (auto& slot : g_slots) {
     int expected = kLive;
     // Claiming the slot keeps its owner from freeing and reusing it while we read the path.
@@ -74,6 +88,70 @@ extern "C" void remove_registered_and_reraise(int signal_number) {
       remove_tree_at(AT_FDCWD, slot.path.data(), SignalCleanup::kMaxSignalDepth);
     }
   }
+  for (auto& child : g_children) {
+    const pid_t pid = child.exchange(-1);
+    if (pid > 0) kill(pid, SIGTERM);
+  }
+}
+
+// One line of at most 1 KiB put together on the stack, for write(2): no allocation, no stdio.
+class SignalSafeLine {
+ public:
+  SignalSafeLine& operator<<(const char* text) noexcept {
+    for (; text != nullptr && *text != '\0' && size_ < text_.size() - 1; ++text) text_[size_++] = *text;
+    return *this;
+  }
+  SignalSafeLine& operator<<(long number) noexcept {
+    char digits[24];
+    int count = 0;
+    const bool negative = number < 0;
+    unsigned long magnitude = negative ? 0UL - static_cast<unsigned long>(number) : static_cast<unsigned long>(number);
+    do {
+      digits[count++] = static_cast<char>('0' + magnitude % 10);
+      magnitude /= 10;
+    } while (magnitude != 0);
+    if (negative) *this << "-";
+    while (count > 0 && size_ < text_.size() - 1) text_[size_++] = digits[--count];
+    return *this;
+  }
+  void write_to_stderr() noexcept {
+    text_[size_++] = '\n';
+    for (std::size_t done = 0; done < size_;) {
+      const ssize_t n = write(STDERR_FILENO, text_.data() + done, size_ - done);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) return;
+      done += static_cast<std::size_t>(n);
+    }
+  }
+
+ private:
+  std::array<char, 1024> text_{};
+  std::size_t size_ = 0;
+};
+
+const char* describe_fatal(int signal_number) noexcept {
+  switch (signal_number) {
+    case SIGSEGV: return "SIGSEGV, an invalid memory access";
+    case SIGBUS: return "SIGBUS, a bus error";
+    case SIGFPE: return "SIGFPE, an arithmetic fault";
+    case SIGILL: return "SIGILL, an illegal instruction";
+    case SIGABRT: return "SIGABRT, abort()";
+    default: return "a fatal signal";
+  }
+}
+
+// "FMU CrashingContact (instance "contact")".
+void name_the_fmu(SignalSafeLine& line, const FmiCall& call) noexcept {
+  line << "FMU " << call.fmu->model_identifier << " (instance \"" << call.fmu->instance << "\")";
+}
+
+void add_advice(SignalSafeLine& line) noexcept {
+  if (const char* advice = g_crash_advice.load(); advice != nullptr) line << "; " << advice;
+}
+
+extern "C" void remove_registered_and_reraise(int signal_number) {
+  const int saved_errno = errno;
+  clean_up_registered();
   for (std::size_t i = 0; i < kSignals.size(); ++i) {
     if (kSignals[i] == signal_number) sigaction(signal_number, &g_previous[i], nullptr);
   }
@@ -81,6 +159,55 @@ extern "C" void remove_registered_and_reraise(int signal_number) {
   // Blocked while this handler runs: delivered on return, to the previous disposition.
   raise(signal_number);
 }
+
+extern "C" void report_fatal_signal(int signal_number, siginfo_t* info, void*) {
+  const int saved_errno = errno;
+  const FmiCall call = t_fmi_call;  // this thread's: a fault is delivered to the thread that made it
+  const bool sent = info != nullptr && info->si_code <= 0 && info->si_pid != getpid();  // kill(1) from outside
+  SignalSafeLine line;
+  line << "dualcap: error: ";
+  if (sent) {
+    line << describe_fatal(signal_number) << ", sent by process " << static_cast<long>(info->si_pid);
+  } else if (call.fmu != nullptr) {
+    name_the_fmu(line, call);
+    line << " crashed inside " << call.function << " (" << describe_fatal(signal_number) << ")";
+  } else {
+    line << describe_fatal(signal_number) << ", outside any FMI call (a fault in dualcap itself)";
+  }
+  line << "; its temporary files are removed";
+  if (!sent && call.fmu != nullptr) add_advice(line);
+  line.write_to_stderr();
+  clean_up_registered();
+  for (std::size_t i = 0; i < kFatalSignals.size(); ++i) {
+    if (kFatalSignals[i] == signal_number) sigaction(signal_number, &g_previous_fatal[i], nullptr);
+  }
+  errno = saved_errno;
+  // A fault the processor raised comes back when the instruction runs again on return, now to
+  // the previous disposition (a core dump with the fault's own state); abort() and kill(2) are
+  // raised again, blocked until we return.
+  if (info == nullptr || info->si_code <= 0) raise(signal_number);
+}
+
+// An exit() or quick_exit() inside an FMI call would end dualcap as if the run had succeeded,
+// with its results neither committed nor removed: say so, clean up and end with status 1.
+// _exit() from the handler decides the status and skips the handlers and flushes after it.
+void report_exit_inside_fmi_call(const char* how, int status, bool with_status) noexcept {
+  const FmiCall call = t_fmi_call;  // exit() runs its handlers in the thread that called it
+  if (call.fmu == nullptr) return;  // dualcap's own exit
+  SignalSafeLine line;
+  line << "dualcap: error: ";
+  name_the_fmu(line, call);
+  line << " called " << how << "(";
+  if (with_status) line << static_cast<long>(status);
+  line << ") inside " << call.function << ": the run did not finish; its temporary files are removed";
+  add_advice(line);
+  line.write_to_stderr();
+  clean_up_registered();
+  _exit(1);
+}
+
+extern "C" void on_exit_handler(int status, void*) { report_exit_inside_fmi_call("exit", status, true); }
+extern "C" void at_quick_exit_handler() { report_exit_inside_fmi_call("quick_exit", 0, false); }
 
 void install_signal_handlers() {
   for (std::size_t i = 0; i < kSignals.size(); ++i) {
@@ -94,16 +221,37 @@ void install_signal_handlers() {
     ours.sa_flags = 0;
     sigaction(kSignals[i], &ours, nullptr);
   }
+  for (std::size_t i = 0; i < kFatalSignals.size(); ++i) {
+    struct sigaction previous {};
+    if (sigaction(kFatalSignals[i], nullptr, &previous) != 0) continue;
+    if (previous.sa_handler == SIG_IGN) continue;
+    g_previous_fatal[i] = previous;
+    struct sigaction ours {};
+    ours.sa_sigaction = report_fatal_signal;
+    sigemptyset(&ours.sa_mask);
+    // SA_RESETHAND: a second fault inside the handler ends the process at once.
+    ours.sa_flags = SA_SIGINFO | SA_RESETHAND;
+    sigaction(kFatalSignals[i], &ours, nullptr);
+  }
+  on_exit(on_exit_handler, nullptr);
+  at_quick_exit(at_quick_exit_handler);
 }
 
 }  // namespace
 
-SignalCleanup::SignalCleanup(const std::filesystem::path& path) noexcept {
+bool SignalCleanup::install() noexcept {
   try {
     std::call_once(g_install_once, install_signal_handlers);
-  } catch (...) {  // std::system_error from call_once: the path then is removed by RAII only
-    return;
+    return true;
+  } catch (...) {  // std::system_error from call_once: paths are then removed by RAII only
+    return false;
   }
+}
+
+void SignalCleanup::set_crash_advice(const char* advice) noexcept { g_crash_advice.store(advice); }
+
+SignalCleanup::SignalCleanup(const std::filesystem::path& path) noexcept {
+  if (!install()) return;
   const std::string& text = path.native();
   if (text.size() >= kMaxPathLength) return;
   for (std::size_t i = 0; i < g_slots.size(); ++i) {
@@ -122,6 +270,25 @@ SignalCleanup::~SignalCleanup() {
   int expected = kLive;
   // Fails only when the handler has claimed the slot; the process is ending then anyway.
   g_slots[static_cast<std::size_t>(slot_)].state.compare_exchange_strong(expected, kFree);
+}
+
+SignalTerminatedChild::SignalTerminatedChild(pid_t pid) noexcept {
+  if (pid <= 0 || !SignalCleanup::install()) return;
+  for (std::size_t i = 0; i < g_children.size(); ++i) {
+    pid_t expected = 0;
+    if (g_children[i].compare_exchange_strong(expected, pid)) {
+      slot_ = static_cast<int>(i);
+      pid_ = pid;
+      return;
+    }
+  }
+}
+
+SignalTerminatedChild::~SignalTerminatedChild() {
+  if (slot_ < 0) return;
+  pid_t expected = pid_;
+  // Fails only when a handler has claimed the slot; the process is ending then anyway.
+  g_children[static_cast<std::size_t>(slot_)].compare_exchange_strong(expected, 0);
 }
 
 }  // namespace dualcap::master

@@ -1,5 +1,6 @@
 #include "dualcap/sweep/figures.hpp"
 
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -7,6 +8,7 @@
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -24,8 +26,14 @@ std::string python_interpreter() {
   return "/usr/bin/python3";
 }
 
+FigureProcess::FigureProcess(pid_t pid, std::string script)
+    : pid_(pid), script_(std::move(script)), on_signal_(std::make_unique<master::SignalTerminatedChild>(pid)) {}
+
 FigureProcess::FigureProcess(FigureProcess&& other) noexcept
-    : pid_(std::exchange(other.pid_, -1)), script_(std::move(other.script_)), result_(std::move(other.result_)) {}
+    : pid_(std::exchange(other.pid_, -1)),
+      script_(std::move(other.script_)),
+      result_(std::move(other.result_)),
+      on_signal_(std::move(other.on_signal_)) {}
 
 FigureProcess& FigureProcess::operator=(FigureProcess&& other) noexcept {
   if (this != &other) {
@@ -33,6 +41,7 @@ FigureProcess& FigureProcess::operator=(FigureProcess&& other) noexcept {
     pid_ = std::exchange(other.pid_, -1);
     script_ = std::move(other.script_);
     result_ = std::move(other.result_);
+    on_signal_ = std::move(other.on_signal_);
   }
   return *this;
 }
@@ -41,8 +50,16 @@ FigureProcess::~FigureProcess() { reap(); }
 
 namespace {
 
-// waitpid through interruptions; false (errno set) when the child cannot be waited for.
-bool wait_for_exit(pid_t pid, int& status) noexcept {
+// Waits through interruptions until the child has ended, then unregisters it from the signal
+// handler (`on_signal`) before reaping it: the pid stays the zombie's until then, so a signal
+// can never make the handler kill another process that got the pid. False (errno set) when the
+// child cannot be waited for.
+bool wait_for_exit(pid_t pid, std::unique_ptr<master::SignalTerminatedChild>& on_signal, int& status) noexcept {
+  siginfo_t info{};
+  while (waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOWAIT) < 0) {
+    if (errno != EINTR) return false;
+  }
+  on_signal.reset();
   while (waitpid(pid, &status, 0) < 0) {
     if (errno != EINTR) return false;
   }
@@ -55,13 +72,21 @@ bool wait_for_exit(pid_t pid, int& status) noexcept {
 void FigureProcess::reap() noexcept {
   if (pid_ < 0) return;
   int status = 0;
-  (void)wait_for_exit(std::exchange(pid_, -1), status);
+  (void)wait_for_exit(std::exchange(pid_, -1), on_signal_, status);
+}
+
+void FigureProcess::terminate() noexcept {
+  if (pid_ < 0) return;
+  kill(pid_, SIGTERM);  // the pid is still ours: not reaped yet
+  int status = 0;
+  (void)wait_for_exit(std::exchange(pid_, -1), on_signal_, status);
+  result_ = {FigureRun::Status::failed, "figures not finished: " + script_ + " was ended (SIGTERM)"};
 }
 
 FigureRun FigureProcess::wait() {
   if (pid_ < 0) return result_;
   int status = 0;
-  if (!wait_for_exit(std::exchange(pid_, -1), status)) {
+  if (!wait_for_exit(std::exchange(pid_, -1), on_signal_, status)) {
     result_ = {FigureRun::Status::failed, "figures: waiting for " + script_ + " failed: " + std::strerror(errno)};
     return result_;
   }
@@ -97,8 +122,19 @@ FigureProcess start_figure_script(const std::string& script, std::span<const std
   std::vector<char*> argv;
   for (std::string& w : words) argv.push_back(w.data());
   argv.push_back(nullptr);
+  // A command that takes its signals on a watcher thread (InterruptWatcher) blocks them: the
+  // script starts with none blocked, so that SIGTERM (ours, or a user's) ends it. What we
+  // ignore it still ignores.
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  sigset_t none;
+  sigemptyset(&none);
+  posix_spawnattr_setsigmask(&attributes, &none);
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGMASK);
   pid_t pid = 0;
-  if (const int error = posix_spawn(&pid, python.c_str(), nullptr, nullptr, argv.data(), environ); error != 0) {
+  const int error = posix_spawn(&pid, python.c_str(), nullptr, &attributes, argv.data(), environ);
+  posix_spawnattr_destroy(&attributes);
+  if (error != 0) {
     return FigureProcess({FigureRun::Status::skipped, "figures skipped: cannot start " + python + ": " + std::strerror(error)});
   }
   return FigureProcess(pid, script);

@@ -23,7 +23,7 @@ CrashingContact::CrashingContact()
     : Model({.model_name = "CrashingContact",
              .model_identifier = "CrashingContact",
              .description = "Test only: ImpactContact that crashes in fmi2DoStep for contact.friction = "
-                            "0.666 (SIGSEGV), 0.667 (SIGABRT) or 0.668 (hangs)",
+                            "0.666 (SIGSEGV), 0.667 (SIGABRT), 0.668 (hangs) or 0.669 (exit(0))",
              .default_experiment = {.start_time = 0.0, .stop_time = 30.0, .tolerance = 1e-8, .step_size = 1e-3}}) {
   using fmu::Causality;
   using fmu::Type;
@@ -73,6 +73,10 @@ fmu::StepOutcome CrashingContact::do_step(double time, double step) {
   if (*friction_ == CrashFriction::abort) {
     std::fputs("CrashingContact: calling abort()\n", stderr);
     std::abort();
+  }
+  if (*friction_ == CrashFriction::exit) {
+    std::fputs("CrashingContact: calling exit(0)\n", stderr);
+    std::exit(0);
   }
   while (*friction_ == CrashFriction::hang) std::this_thread::sleep_for(std::chrono::seconds(1));
   return inner_.do_step(time, step);

@@ -1,7 +1,8 @@
 // CrashingContact (test only, never shipped): ImpactContact with every variable under the same
 // name, so that it stands in for the `contact` component of the capture system, except that its
-// fmi2DoStep really crashes for three values of contact.friction. The stand-in for a
-// third-party FMU that segfaults, aborts or hangs, for `dualcap sweep --isolate`'s tests.
+// fmi2DoStep really crashes, ends the process or hangs for four values of contact.friction. The
+// stand-in for a third-party FMU that segfaults, aborts, calls exit(0) or hangs, for the tests of
+// `dualcap sweep --isolate` and of the report of a dying FMU.
 #pragma once
 
 #include "impact_contact.hpp"
@@ -12,6 +13,7 @@ struct CrashFriction {
   static constexpr double segfault = 0.666;  // writes through a null pointer: SIGSEGV
   static constexpr double abort = 0.667;     // std::abort(): SIGABRT
   static constexpr double hang = 0.668;      // never returns (for --child-timeout)
+  static constexpr double exit = 0.669;      // std::exit(0): the process ends "successfully"
 };
 
 class CrashingContact final : public fmu::Model {

@@ -1,7 +1,8 @@
 // One co-simulation instance (an fmi2Component) of a loaded FMU. Every fmi2 call is wrapped: a
 // status other than fmi2OK/fmi2Warning throws FmiCallError naming the instance, the function,
 // the status and the FMU's last log message; fmi2Discard from fmi2DoStep throws FmiDiscard.
-// Values are accessed by value reference only: names are resolved once, before a run.
+// Values are accessed by value reference only: names are resolved once, before a run. While a
+// call runs it is this thread's FMI call in progress (call_in_progress.hpp).
 #pragma once
 
 #include <array>
@@ -78,6 +79,10 @@ class Instance {
     fail(status, function);
   }
   [[noreturn]] void fail(fmi2::fmi2Status status, const char* function);
+  // function(args...) with the call marked as this thread's FMI call in progress
+  // (call_in_progress.hpp), so that an FMU that exits or crashes inside it is named.
+  template <typename Function, typename... Args>
+  auto call(const char* name, Function function, Args... args) const;
   [[nodiscard]] std::string describe_failure(fmi2::fmi2Status status, const std::string& call) const;
 
   std::shared_ptr<const Fmu> fmu_;

@@ -7,9 +7,12 @@
 #include <sys/types.h>
 
 #include <filesystem>
+#include <memory>
 #include <span>
 #include <string>
 #include <utility>
+
+#include "dualcap/master/io/signal_cleanup.hpp"
 
 namespace dualcap::sweep {
 
@@ -29,6 +32,8 @@ struct FigureRun {
 
 // A figure script started and not yet waited for, so that the caller can go on (reproduce runs
 // the next sweep while matplotlib draws the last one). Destroying it waits for the script.
+// While it runs, a signal, crash or FMU exit() that ends dualcap sends it SIGTERM
+// (master::SignalTerminatedChild), so that no script goes on writing after dualcap has ended.
 class FigureProcess {
  public:
   explicit FigureProcess(FigureRun not_started) : result_(std::move(not_started)) {}
@@ -40,15 +45,19 @@ class FigureProcess {
 
   // The script's outcome; waits for it the first time, returns the same afterwards.
   [[nodiscard]] FigureRun wait();
+  // Sends the script SIGTERM and reaps it (an interrupted command does not wait for drawings);
+  // wait() then reports it as failed.
+  void terminate() noexcept;
 
  private:
   // Only start_figure_script starts a child, and so owns a pid to hand over.
   friend FigureProcess start_figure_script(const std::string& script, std::span<const std::string> arguments);
-  FigureProcess(pid_t pid, std::string script) : pid_(pid), script_(std::move(script)) {}
+  FigureProcess(pid_t pid, std::string script);
   void reap() noexcept;
   pid_t pid_ = -1;  // -1: not running (never started, or waited for)
   std::string script_;
   FigureRun result_;
+  std::unique_ptr<master::SignalTerminatedChild> on_signal_;  // registered while pid_ runs
 };
 
 // Starts `python SCRIPT ARGS...` (no shell). A missing interpreter or script, or a script that
