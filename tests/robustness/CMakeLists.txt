@@ -38,8 +38,9 @@ target_compile_definitions(robustness_cli PRIVATE
   TEST_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/scratch")
 
 # `dualcap sweep --isolate` (each run in a child process) against a capture system whose contact
-# unit really crashes (crashing_contact/: test only), and SIGINT/SIGTERM of `dualcap sweep`
-# leaving no temporary directory and no child process behind.
+# unit really crashes (crashing_contact/: test only), SIGINT/SIGTERM of `dualcap sweep`
+# leaving no temporary directory and no child process behind, and the report of an FMU that
+# exits or crashes inside fmi2DoStep (test_dying_fmu.cpp).
 add_library(dualcap_test_crashing_contact STATIC crashing_contact/crashing_contact.cpp)
 target_link_libraries(dualcap_test_crashing_contact PUBLIC dualcap_fmu_impact_contact)
 dualcap_add_fmu(CrashingContact
@@ -60,6 +61,7 @@ add_custom_target(crash_system DEPENDS ${_crash_system}/SystemStructure.ssd)
 dualcap_add_test(robustness_sweep_isolation
   SOURCES ${_master_tests}/support/scratch_dir.cpp ${_master_tests}/support/run_process.cpp
           ${PROJECT_SOURCE_DIR}/tests/sweep/support.cpp test_sweep_isolation.cpp test_sweep_interrupt.cpp
+          test_dying_fmu.cpp
   LIBS dualcap::sweep)
 target_include_directories(robustness_sweep_isolation PRIVATE ${_master_tests} ${PROJECT_SOURCE_DIR}/tests/sweep)
 add_dependencies(robustness_sweep_isolation dualcap crash_system)
