@@ -1,10 +1,11 @@
-// Issue 15, class 2: a run ended by SIGHUP (a closed terminal) or SIGPIPE (a closed reader of
-// its output) leaves no temporary folder (dualcap-fmu-*, dualcap-ssp-*) in its TMPDIR and no
-// half row in any CSV, like SIGINT and SIGTERM; with SIGPIPE ignored, the failed write to
-// standard output ends the run the same way, with a message. (Threaded and --isolate sweeps
-// under all four signals: ../test_sweep_interrupt.cpp.)
+// Issue 15, class 2: a run ended by SIGHUP (a closed terminal), SIGPIPE (a closed reader of
+// its output) or SIGQUIT (Ctrl-\) leaves no temporary folder (dualcap-fmu-*, dualcap-ssp-*)
+// in its TMPDIR and no half row in any CSV, like SIGINT and SIGTERM; with SIGPIPE ignored, the
+// failed write to standard output ends the run the same way, with a message. (Threaded and
+// --isolate sweeps under all four signals: ../test_sweep_interrupt.cpp.)
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -97,6 +98,12 @@ TEST_F(Signals, WithSigpipeIgnoredTheFailedWriteEndsTheRunWithAMessage) {
 }
 
 TEST_F(Signals, SimulateEndedBySighupLeavesNoTemporaryAndTheOldResult) { signal_a_run_writing_a_file(SIGHUP); }
+// SIGQUIT (Ctrl-\) keeps its default afterwards, a core dump: none here, the limit is 0.
+TEST_F(Signals, SimulateEndedBySigquitLeavesNoTemporaryAndTheOldResult) {
+  const rlimit no_core{0, 0};
+  ASSERT_EQ(setrlimit(RLIMIT_CORE, &no_core), 0);
+  signal_a_run_writing_a_file(SIGQUIT);
+}
 TEST_F(Signals, SimulateEndedBySigpipeLeavesNoTemporaryAndTheOldResult) { signal_a_run_writing_a_file(SIGPIPE); }
 
 // `dualcap sweep --jobs 2` whose reader went away: the runs finish, every row is whole, the
