@@ -13,6 +13,7 @@
 #include <cstring>
 #include <mutex>
 #include <string>
+#include <thread>
 
 #include "dualcap/master/fmi/call_in_progress.hpp"
 
@@ -28,7 +29,8 @@ struct Slot {
 };
 
 std::array<Slot, SignalCleanup::kMaxRegistered> g_slots;  // NOLINT: see the header
-// Children to end with the process (SignalTerminatedChild): 0 free, -1 claimed by a handler.
+// Children to end with the process (SignalTerminatedChild): a pid, 0 free, or kTerminating.
+constexpr pid_t kTerminating = -1;
 std::array<std::atomic<pid_t>, SignalTerminatedChild::kMaxRegistered> g_children{};  // NOLINT: see the header
 std::atomic<const char*> g_crash_advice{nullptr};                                     // NOLINT: see the header
 
@@ -79,6 +81,18 @@ void remove_tree_at(int parent, const char* name, int depth) noexcept {
   unlinkat(parent, name, AT_REMOVEDIR);
 }
 
+// Every registered child sent SIGTERM, its slot freed; async-signal-safe. The slot reads
+// kTerminating meanwhile, so that its owner does not reap the child (and free the pid for
+// another process) before kill(2) is done.
+void terminate_registered_children() noexcept {
+  for (auto& child : g_children) {
+    pid_t pid = child.load();
+    if (pid <= 0 || !child.compare_exchange_strong(pid, kTerminating)) continue;
+    kill(pid, SIGTERM);
+    child.store(0);
+  }
+}
+
 // Every registered tree removed, every registered child sent SIGTERM; async-signal-safe.
 void clean_up_registered() noexcept {
   for (auto& slot : g_slots) {
@@ -88,10 +102,7 @@ void clean_up_registered() noexcept {
       remove_tree_at(AT_FDCWD, slot.path.data(), SignalCleanup::kMaxSignalDepth);
     }
   }
-  for (auto& child : g_children) {
-    const pid_t pid = child.exchange(-1);
-    if (pid > 0) kill(pid, SIGTERM);
-  }
+  terminate_registered_children();
 }
 
 // One line of at most 1 KiB put together on the stack, for write(2): no allocation, no stdio.
@@ -286,9 +297,13 @@ SignalTerminatedChild::SignalTerminatedChild(pid_t pid) noexcept {
 
 SignalTerminatedChild::~SignalTerminatedChild() {
   if (slot_ < 0) return;
+  auto& child = g_children[static_cast<std::size_t>(slot_)];
   pid_t expected = pid_;
-  // Fails only when a handler has claimed the slot; the process is ending then anyway.
-  g_children[static_cast<std::size_t>(slot_)].compare_exchange_strong(expected, 0);
+  if (child.compare_exchange_strong(expected, 0)) return;
+  // terminate_all() or a handler took the slot: the owner may reap once kill(2) is done.
+  while (child.load() == kTerminating) std::this_thread::yield();
 }
+
+void SignalTerminatedChild::terminate_all() noexcept { terminate_registered_children(); }
 
 }  // namespace dualcap::master

@@ -75,14 +75,6 @@ void FigureProcess::reap() noexcept {
   (void)wait_for_exit(std::exchange(pid_, -1), on_signal_, status);
 }
 
-void FigureProcess::terminate() noexcept {
-  if (pid_ < 0) return;
-  kill(pid_, SIGTERM);  // the pid is still ours: not reaped yet
-  int status = 0;
-  (void)wait_for_exit(std::exchange(pid_, -1), on_signal_, status);
-  result_ = {FigureRun::Status::failed, "figures not finished: " + script_ + " was ended (SIGTERM)"};
-}
-
 FigureRun FigureProcess::wait() {
   if (pid_ < 0) return result_;
   int status = 0;

@@ -70,7 +70,11 @@ class SignalTerminatedChild {
   static constexpr std::size_t kMaxRegistered = 16;
 
   explicit SignalTerminatedChild(pid_t pid) noexcept;
-  ~SignalTerminatedChild();
+  ~SignalTerminatedChild();  // waits while terminate_all() or a handler is sending it SIGTERM
+
+  // Sends every registered child SIGTERM now and unregisters it: an interrupted command that
+  // stops in order (InterruptWatcher) ends its figure scripts this way instead of waiting.
+  static void terminate_all() noexcept;
   SignalTerminatedChild(const SignalTerminatedChild&) = delete;
   SignalTerminatedChild& operator=(const SignalTerminatedChild&) = delete;
 

@@ -45,9 +45,6 @@ class FigureProcess {
 
   // The script's outcome; waits for it the first time, returns the same afterwards.
   [[nodiscard]] FigureRun wait();
-  // Sends the script SIGTERM and reaps it (an interrupted command does not wait for drawings);
-  // wait() then reports it as failed.
-  void terminate() noexcept;
 
  private:
   // Only start_figure_script starts a child, and so owns a pid to hand over.
