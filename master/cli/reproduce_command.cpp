@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <set>
 #include <memory>
+#include <optional>
+#include <stop_token>
 #include <string>
 #include <utility>
 #include <vector>
@@ -20,7 +22,9 @@
 #include "dualcap/master/io/atomic_file.hpp"
 #include "dualcap/reproduction/report.hpp"
 #include "dualcap/sweep/case_run.hpp"
+#include "dualcap/master/io/signal_cleanup.hpp"
 #include "dualcap/sweep/figures.hpp"
+#include "dualcap/sweep/interruption.hpp"
 #include "dualcap/sweep/sweep_runner.hpp"
 
 namespace dualcap::cli {
@@ -53,7 +57,9 @@ constexpr CommandSyntax kReproduceSyntax{
     "centre of mass, the communication step, ...), runs Cases 1-3 with their figures, and writes\n"
     "DIR/REPRODUCTION.md: each statement of the paper beside what our sweeps give, marked\n"
     "reproduced or not, with the outcome counts per V_h and per theta_h. DIR/<variant>/ holds each\n"
-    "sweep (sweep.csv, outcome maps) and its cases.",
+    "sweep (sweep.csv, outcome maps) and its cases. SIGINT/SIGTERM/SIGHUP/SIGPIPE: no new run, sweep\n"
+    "or case starts, the figure scripts are ended, the finished runs stay in DIR (--resume\n"
+    "continues), exit status 128 + the signal (130/143/129/141).",
     kReproduceFlags};
 
 std::string utc_now() {
@@ -78,6 +84,9 @@ void list_variants() {
 // the report is written, and a failed one fails the command then.
 class FigureQueue {
  public:
+  // After `stop` the scripts are ended (SignalTerminatedChild::terminate_all) and their ends
+  // are not failures: the interruption is reported instead.
+  explicit FigureQueue(std::stop_token stop) : stop_(std::move(stop)) {}
   void draw(const char* script, const std::vector<std::string>& arguments, std::string what) {
     if (pending_.size() >= kPending) finish_oldest();
     pending_.push_back({sweep::start_figure_script(script, arguments), std::move(what)});
@@ -96,11 +105,13 @@ class FigureQueue {
     Pending oldest = std::move(pending_.front());
     pending_.pop_front();
     const sweep::FigureRun figures = oldest.process.wait();
+    if (stop_.stop_requested()) return;
     if (!figures.made()) std::fprintf(stderr, "dualcap reproduce: %s: %s\n", oldest.what.c_str(), figures.message.c_str());
     if (figures.status == sweep::FigureRun::Status::failed) {
       throw std::runtime_error(oldest.what + ": the figure script failed");
     }
   }
+  std::stop_token stop_;
   std::deque<Pending> pending_;
 };
 
@@ -111,6 +122,7 @@ struct Plan {
   unsigned jobs = 0;
   bool resume = false, cases = true, figures = true;
   sweep::ProgressMode progress = sweep::ProgressMode::automatic;
+  std::stop_token stop{};  // SIGINT/SIGTERM/SIGHUP/SIGPIPE: no new run, sweep or case
 };
 
 // A sweep of the plan into `dir`: its engine, jobs, resume and progress.
@@ -123,12 +135,13 @@ sweep::SweepSettings sweep_settings(const Plan& plan, const fs::path& dir, std::
   settings.jobs = plan.jobs;
   settings.resume = plan.resume;
   settings.progress = plan.progress;
+  settings.stop = plan.stop;
   return settings;
 }
 
 // The default reading's grid, each cell `draws` times under the start's uncertainty; the
-// per-cell sweep and its maps in DIR/probability/.
-reproduction::ProbabilityMaps run_probability_maps(const Plan& plan, const sweep::GridDesign& grid, std::size_t draws,
+// per-cell sweep and its maps in DIR/probability/. Nothing when interrupted.
+std::optional<reproduction::ProbabilityMaps> run_probability_maps(const Plan& plan, const sweep::GridDesign& grid, std::size_t draws,
                                                    bool report_only, FigureQueue& figures) {
   const fs::path dir = plan.out / "probability";
   reproduction::ProbabilityMaps maps;
@@ -139,6 +152,7 @@ reproduction::ProbabilityMaps run_probability_maps(const Plan& plan, const sweep
     const sweep::SweepReport r = sweep::run_sweep(sweep_settings(
         plan, dir,
         std::make_shared<sweep::PerCellDesign>(grid, reproduction::start_uncertainty(), draws, 1)));
+    if (r.interrupted) return std::nullopt;
     if (!r.complete) throw std::runtime_error("probability maps: the sweep did not complete");
     maps.wall_seconds = r.wall_seconds;
     std::printf("reproduce: probability maps: %zu runs (%zu failed) in %.1f s with %u jobs\n", r.ran + r.already_done,
@@ -150,14 +164,16 @@ reproduction::ProbabilityMaps run_probability_maps(const Plan& plan, const sweep
   return maps;
 }
 
-// One variant's sweep (and cases); returns its wall time.
-double run_variant(const Plan& plan, const reproduction::Variant& variant, FigureQueue& figures) {
+// One variant's sweep (and cases); returns its wall time, nothing when interrupted (the sweep's
+// finished runs are in its sweep.csv; a case in progress finishes first).
+std::optional<double> run_variant(const Plan& plan, const reproduction::Variant& variant, FigureQueue& figures) {
   const fs::path dir = plan.out / variant.name;
   const auto assignments = sweep::parse_assignments(variant.assignments);
   sweep::SweepSettings settings = sweep_settings(plan, dir, plan.design);
   sweep::apply(settings.base, assignments);
   settings.assignments = variant.assignments;
   const sweep::SweepReport r = sweep::run_sweep(settings);
+  if (r.interrupted) return std::nullopt;
   if (!r.complete) throw std::runtime_error(variant.name + ": the sweep did not complete");
   std::printf("reproduce: %s: %zu runs (%zu failed, %zu already done) in %.1f s with %u jobs\n", variant.name.c_str(),
               r.ran + r.already_done, r.failed, r.already_done, r.wall_seconds, r.jobs);
@@ -165,6 +181,7 @@ double run_variant(const Plan& plan, const reproduction::Variant& variant, Figur
   if (plan.figures) figures.draw("outcome_maps.py", {r.table.string(), "--out", dir.string()}, variant.name);
   if (variant.with_cases && plan.cases) {
     for (const scenario::PaperCase& paper : scenario::kPaperCases) {
+      if (plan.stop.stop_requested()) return std::nullopt;
       sweep::CaseSettings c;
       c.paper = paper;
       c.spec = sweep::RunSpec::paper_case(paper);
@@ -241,11 +258,26 @@ int reproduce_main(std::span<const std::string_view> words) {
   plan.figures = !args.has("--no-figures");
   plan.progress = progress_mode(args);
 
-  FigureQueue figures;
+  // Made before the sweeps' workers (they inherit its signal mask). A signal stops reproduce
+  // the way it stops `dualcap sweep`: no new run, sweep or case, the figure scripts ended, every
+  // finished run kept for --resume; a second signal ends it at once.
+  const sweep::InterruptWatcher interrupts;
+  plan.stop = interrupts.token();
+  const std::stop_callback end_figures(plan.stop, [] { master::SignalTerminatedChild::terminate_all(); });
+  const auto interrupted = [&] {
+    std::fprintf(stderr,
+                 "dualcap reproduce: interrupted by signal %d: the finished runs stay in %s; run the same command with "
+                 "--resume to finish the rest\n",
+                 interrupts.signal(), plan.out.c_str());
+    return 128 + interrupts.signal();
+  };
+
+  FigureQueue figures(plan.stop);
   std::vector<reproduction::VariantResult> results;
   for (const reproduction::Variant& variant : variants) {
-    const double wall = args.has("--report-only") ? 0.0 : run_variant(plan, variant, figures);
-    results.push_back(reproduction::evaluate(variant, reproduction::read_sweep_results(plan.out / variant.name / "sweep.csv"), wall));
+    const std::optional<double> wall = args.has("--report-only") ? 0.0 : run_variant(plan, variant, figures);
+    if (!wall) return interrupted();
+    results.push_back(reproduction::evaluate(variant, reproduction::read_sweep_results(plan.out / variant.name / "sweep.csv"), *wall));
   }
   reproduction::ReportContext context{plan.engine.name, utc_now(),
                                       grid_file ? "the grid of " + *grid_file + " (" + grid->description() + ")"
@@ -253,8 +285,10 @@ int reproduce_main(std::span<const std::string_view> words) {
                                       plan.jobs, std::nullopt};
   if (!args.has("--no-probability-maps")) {
     context.probability = run_probability_maps(plan, *grid, draws, args.has("--report-only"), figures);
+    if (!context.probability) return interrupted();
   }
   figures.finish_all();
+  if (plan.stop.stop_requested()) return interrupted();
   const fs::path report = plan.out / "REPRODUCTION.md";
   fs::create_directories(plan.out);
   master::write_file_atomically(report, reproduction::reproduction_report(context, results));
