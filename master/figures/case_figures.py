@@ -219,7 +219,7 @@ def main():
     if not args.no_gif:
         animation(tr, args.directory, max(2, args.frames), args.fps)
         made.append("animation.gif")
-    print(f"case figures: {', '.join(os.path.join(args.directory, m) for m in made)}")
+    dp.say(f"case figures: {', '.join(os.path.join(args.directory, m) for m in made)}")
     return 0
 
 

@@ -1,8 +1,10 @@
 """Shared pieces of the dualcap figure scripts: the paper's outcome colours, CSV/JSON reading,
-and the matplotlib check (exit status 3 tells `dualcap` that matplotlib is missing)."""
+the matplotlib check (exit status 3 tells `dualcap` that matplotlib is missing) and the line
+that says what was drawn."""
 
 import csv
 import json
+import os
 import sys
 
 # Figs. 12-17 of the paper: green capture, red collision with the base, orange getting away.
@@ -34,6 +36,18 @@ def require_matplotlib():
               "python3-matplotlib", file=sys.stderr)
         sys.exit(MATPLOTLIB_MISSING)
     return matplotlib
+
+
+def say(text):
+    """Prints one line to stdout. A reader that went away (`dualcap sweep | head -1`) is not an
+    error of the figures, which are files: the line is dropped, and stdout goes to /dev/null so
+    that Python's own flush at exit does not fail either."""
+    try:
+        print(text, flush=True)
+    except BrokenPipeError:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        os.close(devnull)
 
 
 def read_csv(path):

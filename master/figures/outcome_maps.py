@@ -95,8 +95,8 @@ def main():
     if THETA not in parameters or GAIN not in parameters:
         with open(os.path.join(out, "outcome_counts.md"), "w") as f:
             f.write("\n".join(report))
-        print(f"outcome maps: not drawn ({args.sweep_csv} does not vary {THETA} and {GAIN}); "
-              f"counts in {os.path.join(out, 'outcome_counts.md')}")
+        dp.say(f"outcome maps: not drawn ({args.sweep_csv} does not vary {THETA} and {GAIN}); "
+               f"counts in {os.path.join(out, 'outcome_counts.md')}")
         return 0
 
     dp.require_matplotlib()
@@ -143,8 +143,8 @@ def main():
 
     with open(os.path.join(out, "outcome_counts.md"), "w") as f:
         f.write("\n".join(report))
-    print(f"outcome maps: {len(written)} figures in {out} ({', '.join(written[-1:])} combines them); "
-          f"counts in outcome_counts.md")
+    dp.say(f"outcome maps: {len(written)} figures in {out} ({', '.join(written[-1:])} combines them); "
+           f"counts in outcome_counts.md")
     return 0
 
 

@@ -48,7 +48,7 @@ def main():
     os.makedirs(out, exist_ok=True)
     rows = dp.read_csv(args.sweep_csv)
     if not rows or any(k not in rows[0] for k in (THETA, GAIN, SPEED)):
-        print(f"probability maps: not drawn ({args.sweep_csv} does not vary {THETA}, {GAIN} and {SPEED})")
+        dp.say(f"probability maps: not drawn ({args.sweep_csv} does not vary {THETA}, {GAIN} and {SPEED})")
         return 0
     cells = cells_of(rows)
     write_table(cells, os.path.join(out, "probabilities.csv"))
@@ -89,7 +89,7 @@ def main():
     name = os.path.join(out, "probability_maps.png")
     fig.savefig(name, dpi=110, bbox_inches="tight")
     plt.close(fig)
-    print(f"probability maps: {name}; per-cell probabilities in {os.path.join(out, 'probabilities.csv')}")
+    dp.say(f"probability maps: {name}; per-cell probabilities in {os.path.join(out, 'probabilities.csv')}")
     return 0
 
 
