@@ -75,10 +75,11 @@ target_compile_definitions(robustness_sweep_isolation PRIVATE
 # Issue 15, reliability at the edges of a run (edges/): a refused run of any command leaves the
 # files in its output paths byte for byte; SIGHUP, SIGPIPE and a closed reader leave no
 # temporary folder and no half row; steps that do not fit the run, undriven inputs, non-finite
-# results and the messages that misled.
+# results and the messages that misled; the figure scripts ended with the command that a signal
+# ends, a closed reader that gives no traceback, and reproduce stopping in order.
 dualcap_add_test(robustness_edges
   SOURCES ${_master_tests}/support/scratch_dir.cpp edges/edge_support.cpp edges/test_output_preservation.cpp
-          edges/test_signals.cpp edges/test_run_checks.cpp
+          edges/test_signals.cpp edges/test_run_checks.cpp edges/test_figure_children.cpp
   LIBS dualcap::master)
 target_include_directories(robustness_edges PRIVATE ${_master_tests})
 add_dependencies(robustness_edges dualcap capture_ssp DualArmPlant_fmu test_fmu_dahlquist_package test_fmu_feedthrough_package)

@@ -8,6 +8,7 @@
 #include <sys/resource.h>
 
 #include <cstdlib>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -67,6 +68,7 @@ struct Crash {
   int signal;
   const char* words;
 };
+void PrintTo(const Crash& crash, std::ostream* os) { *os << "contact.friction = " << crash.friction; }
 
 class CrashingFmu : public DyingFmu, public ::testing::WithParamInterface<Crash> {};
 
