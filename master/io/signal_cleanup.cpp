@@ -140,6 +140,18 @@ class SignalSafeLine {
   std::size_t size_ = 0;
 };
 
+const char* fatal_name(int signal_number) noexcept {
+  switch (signal_number) {
+    case SIGSEGV: return "SIGSEGV";
+    case SIGBUS: return "SIGBUS";
+    case SIGFPE: return "SIGFPE";
+    case SIGILL: return "SIGILL";
+    case SIGABRT: return "SIGABRT";
+    default: return "a fatal signal";
+  }
+}
+
+// "SIGSEGV, an invalid memory access": what a fault of that kind means.
 const char* describe_fatal(int signal_number) noexcept {
   switch (signal_number) {
     case SIGSEGV: return "SIGSEGV, an invalid memory access";
@@ -178,7 +190,7 @@ extern "C" void report_fatal_signal(int signal_number, siginfo_t* info, void*) {
   SignalSafeLine line;
   line << "dualcap: error: ";
   if (sent) {
-    line << describe_fatal(signal_number) << ", sent by process " << static_cast<long>(info->si_pid);
+    line << fatal_name(signal_number) << " sent by process " << static_cast<long>(info->si_pid);
   } else if (call.fmu != nullptr) {
     name_the_fmu(line, call);
     line << " crashed inside " << call.function << " (" << describe_fatal(signal_number) << ")";

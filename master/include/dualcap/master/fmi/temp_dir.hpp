@@ -1,6 +1,7 @@
 // A private temporary directory (mkdtemp, mode 0700) removed with everything in it when the
 // object dies, when an exception unwinds past it, and when the process gets SIGINT, SIGTERM,
-// SIGHUP or SIGPIPE (io/signal_cleanup.hpp: the registry, the handler and their limits; the
+// SIGHUP, SIGPIPE or SIGQUIT, or an FMU crashes or exits inside an FMI call
+// (io/signal_cleanup.hpp: the registry, the handlers and their limits; the
 // archive extractor refuses entries deeper than kMaxSignalDepth, so an FMU's own tree is always
 // covered).
 #pragma once
