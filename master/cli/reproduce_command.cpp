@@ -1,7 +1,11 @@
 // dualcap reproduce: the paper's grid under Table 2 as printed and under each variant that tests
 // a plausible cause of a difference (master/reproduction), Cases 1-3 with their figures, the
 // outcome maps, and DIR/REPRODUCTION.md comparing every statement of the paper with our results.
+#include <signal.h>
+#include <unistd.h>
+
 #include <array>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -12,6 +16,7 @@
 #include <optional>
 #include <stop_token>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -115,6 +120,19 @@ class FigureQueue {
   std::deque<Pending> pending_;
 };
 
+// The progress lines are flushed as they come. The signal watcher keeps SIGPIPE blocked, so a
+// reader that went away (`reproduce | head -1`) shows as EPIPE here: it is turned into the
+// process-directed SIGPIPE the watcher takes, and reproduce stops in order as for any signal,
+// instead of running every sweep for nobody.
+// Waits (briefly: the watcher wakes at once) for the stop, so that nothing new starts after it.
+void flush_or_stop(const std::stop_token& stop) {
+  if (std::fflush(stdout) == 0 || errno != EPIPE) return;
+  kill(getpid(), SIGPIPE);
+  for (int waited = 0; !stop.stop_requested() && waited < 1000; ++waited) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+}
+
 struct Plan {
   fs::path out;
   std::shared_ptr<const sweep::Design> design;
@@ -157,7 +175,7 @@ std::optional<reproduction::ProbabilityMaps> run_probability_maps(const Plan& pl
     maps.wall_seconds = r.wall_seconds;
     std::printf("reproduce: probability maps: %zu runs (%zu failed) in %.1f s with %u jobs\n", r.ran + r.already_done,
                 r.failed, r.wall_seconds, r.jobs);
-    std::fflush(stdout);
+    flush_or_stop(plan.stop);
     if (plan.figures) figures.draw("probability_maps.py", {r.table.string(), "--out", dir.string()}, "probability maps");
   }
   maps.results = reproduction::read_sweep_results(dir / "sweep.csv");
@@ -177,7 +195,7 @@ std::optional<double> run_variant(const Plan& plan, const reproduction::Variant&
   if (!r.complete) throw std::runtime_error(variant.name + ": the sweep did not complete");
   std::printf("reproduce: %s: %zu runs (%zu failed, %zu already done) in %.1f s with %u jobs\n", variant.name.c_str(),
               r.ran + r.already_done, r.failed, r.already_done, r.wall_seconds, r.jobs);
-  std::fflush(stdout);
+  flush_or_stop(plan.stop);
   if (plan.figures) figures.draw("outcome_maps.py", {r.table.string(), "--out", dir.string()}, variant.name);
   if (variant.with_cases && plan.cases) {
     for (const scenario::PaperCase& paper : scenario::kPaperCases) {
@@ -194,7 +212,7 @@ std::optional<double> run_variant(const Plan& plan, const reproduction::Variant&
       std::printf("reproduce: %s case %d: %s at t = %.3f s (paper: %s)\n", variant.name.c_str(), paper.number,
                   scenario::to_string(report.summary.verdict.outcome), report.summary.verdict.time,
                   scenario::to_string(paper.paper_outcome));
-      std::fflush(stdout);
+      flush_or_stop(plan.stop);
       if (plan.figures) figures.draw("case_figures.py", {c.out_dir.string()}, variant.name + " case " + std::to_string(paper.number));
     }
   }
@@ -275,6 +293,7 @@ int reproduce_main(std::span<const std::string_view> words) {
   FigureQueue figures(plan.stop);
   std::vector<reproduction::VariantResult> results;
   for (const reproduction::Variant& variant : variants) {
+    if (plan.stop.stop_requested()) return interrupted();
     const std::optional<double> wall = args.has("--report-only") ? 0.0 : run_variant(plan, variant, figures);
     if (!wall) return interrupted();
     results.push_back(reproduction::evaluate(variant, reproduction::read_sweep_results(plan.out / variant.name / "sweep.csv"), *wall));
@@ -284,6 +303,7 @@ int reproduce_main(std::span<const std::string_view> words) {
                                                 : "the paper's grid (" + std::to_string(grid->size()) + " runs per sweep)",
                                       plan.jobs, std::nullopt};
   if (!args.has("--no-probability-maps")) {
+    if (plan.stop.stop_requested()) return interrupted();
     context.probability = run_probability_maps(plan, *grid, draws, args.has("--report-only"), figures);
     if (!context.probability) return interrupted();
   }

@@ -141,6 +141,23 @@ TEST_F(FigureChildren, ReproduceInterruptedBySigintKeepsItsRunsAndResumeFinishes
   EXPECT_TRUE(std::filesystem::exists(work_.path() / "repro/REPRODUCTION.md"));
 }
 
+// `dualcap reproduce | head -1` with the reader gone before the first line: reproduce does not
+// run the other sweeps for nobody, it stops in order as for SIGPIPE.
+TEST_F(FigureChildren, AReproduceWhoseReaderWentAwayStopsInOrder) {
+  write_grid("small.grid", "1, 5");
+  int reader = -1;
+  const int pid = start_with_pipe({"reproduce", "--variants", "table2,earlier", "--grid", "small.grid", "--no-cases",
+                                   "--no-probability-maps", "--no-figures", "--out", "repro", "--progress", "none"},
+                                  work_.path(), tmp_.path(), capture_.path(), reader);
+  close(reader);
+  const Result r = finish(pid, capture_.path());
+  EXPECT_EQ(r.exit_code, 128 + SIGPIPE) << r.err;
+  EXPECT_NE(r.err.find("dualcap reproduce: interrupted by signal 13"), std::string::npos) << r.err;
+  EXPECT_EQ(data_rows(work_.path() / "repro/table2/sweep.csv"), 40u);
+  EXPECT_FALSE(std::filesystem::exists(work_.path() / "repro/earlier")) << "the next sweep started";
+  EXPECT_TRUE(tmp_.empty()) << tmp_.listing();
+}
+
 // `dualcap sweep ... | head -1`: the reader has its line and goes; the maps are still drawn, and
 // the script's own line into the closed pipe is dropped quietly (dualcap itself, should it
 // write after that, ends by SIGPIPE as usual).
