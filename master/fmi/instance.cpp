@@ -87,10 +87,9 @@ Instance::Instance(std::shared_ptr<const Fmu> fmu, std::string name, const Insta
                     "\": the FMU can be instantiated only once per process");
   }
   const bool logging_on = options.logging_on.value_or(fmu_->logger().level() == LogLevel::Debug);
-  component_ = call("fmi2Instantiate", f_->instantiate, log_->name.c_str(), fmi2::fmi2CoSimulation, fmu_->model().guid.c_str(),
-                               fmu_->resource_uri().c_str(), &log_->callbacks,
-                               options.visible ? fmi2::fmi2True : fmi2::fmi2False,
-                               logging_on ? fmi2::fmi2True : fmi2::fmi2False);
+  component_ = call("fmi2Instantiate", f_->instantiate, log_->name.c_str(), fmi2::fmi2CoSimulation,
+                    fmu_->model().guid.c_str(), fmu_->resource_uri().c_str(), &log_->callbacks,
+                    options.visible ? fmi2::fmi2True : fmi2::fmi2False, logging_on ? fmi2::fmi2True : fmi2::fmi2False);
   if (component_ == nullptr) {
     fmu_->release_instance_slot();
     const auto message = last_log_message();
@@ -114,7 +113,9 @@ Instance::~Instance() {
   if (component_ == nullptr) return;
   // After fmi2Fatal the standard allows no further call at all: the instance is abandoned.
   if (phase_ == Phase::Fatal) return;
-  if (phase_ == Phase::Stepping || phase_ == Phase::StepDiscarded) (void)call("fmi2Terminate", f_->terminate, component_);
+  if (phase_ == Phase::Stepping || phase_ == Phase::StepDiscarded) {
+    (void)call("fmi2Terminate", f_->terminate, component_);
+  }
   call("fmi2FreeInstance", f_->freeInstance, component_);
   fmu_->release_instance_slot();
 }
@@ -144,8 +145,9 @@ void Instance::fail(fmi2::fmi2Status status, const char* function) {
 }
 
 void Instance::setup_experiment(double start, std::optional<double> stop, std::optional<double> tolerance) {
-  check(call("fmi2SetupExperiment", f_->setupExperiment, component_, tolerance ? fmi2::fmi2True : fmi2::fmi2False, tolerance.value_or(0.0),
-                            start, stop ? fmi2::fmi2True : fmi2::fmi2False, stop.value_or(0.0)), "fmi2SetupExperiment");
+  check(call("fmi2SetupExperiment", f_->setupExperiment, component_, tolerance ? fmi2::fmi2True : fmi2::fmi2False,
+             tolerance.value_or(0.0), start, stop ? fmi2::fmi2True : fmi2::fmi2False, stop.value_or(0.0)),
+        "fmi2SetupExperiment");
 }
 
 void Instance::enter_initialization_mode() {
@@ -179,8 +181,8 @@ void Instance::do_step(double current_communication_point, double step_size,
     detail += "; last successful time " + model::to_text(last);
   }
   fmi2::fmi2Boolean terminated = fmi2::fmi2False;
-  if (call("fmi2GetBooleanStatus", f_->getBooleanStatus, component_, fmi2::fmi2Terminated, &terminated) == fmi2::fmi2OK &&
-      terminated) {
+  const auto asked = call("fmi2GetBooleanStatus", f_->getBooleanStatus, component_, fmi2::fmi2Terminated, &terminated);
+  if (asked == fmi2::fmi2OK && terminated) {
     detail += "; the FMU asks to end the simulation";
   }
   throw FmiDiscard(detail, "fmi2DoStep", last);
@@ -231,13 +233,15 @@ void Instance::set_string(std::span<const ValueReference> vr, std::span<const fm
 
 double Instance::last_successful_time() {
   double time = 0.0;
-  check(call("fmi2GetRealStatus", f_->getRealStatus, component_, fmi2::fmi2LastSuccessfulTime, &time), "fmi2GetRealStatus");
+  check(call("fmi2GetRealStatus", f_->getRealStatus, component_, fmi2::fmi2LastSuccessfulTime, &time),
+        "fmi2GetRealStatus");
   return time;
 }
 
 bool Instance::terminated_by_fmu() {
   fmi2::fmi2Boolean terminated = fmi2::fmi2False;
-  check(call("fmi2GetBooleanStatus", f_->getBooleanStatus, component_, fmi2::fmi2Terminated, &terminated), "fmi2GetBooleanStatus");
+  check(call("fmi2GetBooleanStatus", f_->getBooleanStatus, component_, fmi2::fmi2Terminated, &terminated),
+        "fmi2GetBooleanStatus");
   return terminated != fmi2::fmi2False;
 }
 

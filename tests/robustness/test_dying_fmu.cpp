@@ -56,8 +56,8 @@ class DyingFmu : public ::testing::Test {
 TEST_F(DyingFmu, AnExitInsideDoStepIsReportedAndFailsTheRun) {
   const auto r = simulate("0.669");
   EXPECT_EQ(r.exit_code, 1) << r.err;
-  EXPECT_NE(r.err.find(std::string(kExitReport) + ": the run did not finish; its temporary files are removed\n"), std::string::npos)
-      << r.err;
+  const std::string report = std::string(kExitReport) + ": the run did not finish; its temporary files are removed\n";
+  EXPECT_NE(r.err.find(report), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find(kIsolateAdvice), std::string::npos) << "simulate is not a sweep: " << r.err;
   EXPECT_EQ(support::read_text(work_ / "keep.csv"), "precious\n");
   expect_clean(r);
@@ -86,7 +86,9 @@ TEST_P(CrashingFmu, IsNamedWithItsCallAndEndsByItsSignal) {
 INSTANTIATE_TEST_SUITE_P(SegfaultAndAbort, CrashingFmu,
                          ::testing::Values(Crash{"0.666", SIGSEGV, "SIGSEGV, an invalid memory access"},
                                            Crash{"0.667", SIGABRT, "SIGABRT, abort()"}),
-                         [](const ::testing::TestParamInfo<Crash>& info) { return info.param.signal == SIGSEGV ? "SIGSEGV" : "SIGABRT"; });
+                         [](const ::testing::TestParamInfo<Crash>& info) {
+                           return info.param.signal == SIGSEGV ? "SIGSEGV" : "SIGABRT";
+                         });
 
 TEST_F(DyingFmu, AThreadedSweepSaysToUseIsolate) {
   for (const char* friction : {"0.666", "0.669"}) {

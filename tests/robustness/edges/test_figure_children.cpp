@@ -92,7 +92,8 @@ class FigureChildren : public ::testing::Test {
 
 TEST_F(FigureChildren, SigtermToCaseEndsItsFigureScript) {
   use_slow_scripts();
-  const int pid = start({"case", "3", "--set", "run.end_time=0.3", "--out", "case3"}, work_.path(), tmp_.path(), capture_.path());
+  const int pid =
+      start({"case", "3", "--set", "run.end_time=0.3", "--out", "case3"}, work_.path(), tmp_.path(), capture_.path());
   const Result r = end_while_drawing(pid, SIGTERM);
   EXPECT_EQ(r.exit_code, 128 + SIGTERM) << r.err;
 }
@@ -165,8 +166,9 @@ TEST_F(FigureChildren, ASweepWhoseReaderWentAwayDrawsItsMapsWithoutATraceback) {
   if (!python_has_matplotlib()) GTEST_SKIP() << "no matplotlib in /usr/bin/python3";
   write_grid("small.grid", "1, 5");
   int reader = -1;
-  const int pid = start_with_pipe({"sweep", "--grid", "small.grid", "--set", "run.end_time=0.3", "--out", "out", "--progress", "none"},
-                                  work_.path(), tmp_.path(), capture_.path(), reader);
+  const int pid =
+      start_with_pipe({"sweep", "--grid", "small.grid", "--set", "run.end_time=0.3", "--out", "out", "--progress", "none"},
+                      work_.path(), tmp_.path(), capture_.path(), reader);
   char c = 0;
   while (read(reader, &c, 1) == 1 && c != '\n') {
   }
