@@ -1,6 +1,6 @@
 """Shared pieces of the dualcap figure scripts: the paper's outcome colours, CSV/JSON reading,
-the matplotlib check (exit status 3 tells `dualcap` that matplotlib is missing) and the writing
-of every output file whole or not at all."""
+the matplotlib check (exit status 3 tells `dualcap` that matplotlib is missing), the writing of
+every output file whole or not at all, and the line that says what was drawn."""
 
 import csv
 import json
@@ -75,6 +75,18 @@ def current_umask():
     mask = os.umask(0)
     os.umask(mask)
     return mask
+
+
+def say(text):
+    """Prints one line to stdout. A reader that went away (`dualcap sweep | head -1`) is not an
+    error of the figures, which are files: the line is dropped, and stdout goes to /dev/null so
+    that Python's own flush at exit does not fail either."""
+    try:
+        print(text, flush=True)
+    except BrokenPipeError:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        os.close(devnull)
 
 
 def read_csv(path):
