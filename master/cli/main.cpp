@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -31,6 +32,21 @@ void print_error(std::string_view command, const char* message) {
   std::string prefix = "dualcap";
   if (!command.empty()) prefix.append(" ").append(command);
   std::fprintf(stderr, "%s: error: %s\n", prefix.c_str(), message);
+}
+
+// std::filesystem's own text ("filesystem error: cannot create directories: Permission denied
+// [out/x]") turned into the form of every other message: what could not be done to which path,
+// and why ("cannot create directories out/x: Permission denied").
+std::string describe(const std::filesystem::filesystem_error& e) {
+  std::string text = e.what();
+  const std::string reason = e.code().message();
+  constexpr std::string_view kPrefix = "filesystem error: ";
+  if (text.starts_with(kPrefix)) text.erase(0, kPrefix.size());
+  const auto at = text.find(": " + reason);
+  std::string paths = e.path1().string();
+  if (!e.path2().empty()) paths += " and " + e.path2().string();
+  if (at == std::string::npos || paths.empty()) return paths.empty() ? text : paths + ": " + reason;
+  return text.substr(0, at) + " " + paths + ": " + reason;
 }
 
 }  // namespace
@@ -70,6 +86,9 @@ int main(int argc, char** argv) {
     } catch (const dualcap::sweep::SweepDirectoryError& e) {
       print_error(command.name, dualcap::sweep::describe(e, {"--resume", "--out", "--set"}).c_str());
       return 2;
+    } catch (const std::filesystem::filesystem_error& e) {
+      print_error(command.name, describe(e).c_str());
+      return 1;
     } catch (const std::invalid_argument& e) {
       print_error(command.name, e.what());
       return 2;

@@ -10,7 +10,9 @@
 #include <string>
 
 #include "arguments.hpp"
+#include "dualcap/controller/capture_controller.hpp"
 #include "dualcap/master/algorithm/step_checks.hpp"
+#include "dualcap/master/model/value_text.hpp"
 #include "dualcap/sweep/design.hpp"
 #include "dualcap/sweep/run_spec.hpp"
 
@@ -34,8 +36,20 @@ inline void check_step(double step, double end_time, bool force, std::set<std::s
   if (const auto warning = master::step_accuracy_warning(step, names.step)) warnings.insert(*warning);
 }
 
+// Beyond the accuracy table's range check: the controller's joint-rate servo, sampled at the
+// step, is stable only below controller::servo_step_limit (1.4 ms at the default gain; Case 3
+// at 2 ms ends in escape instead of capture).
 inline void check_step(const sweep::RunSpec& spec, bool force, std::set<std::string>& warnings) {
-  check_step(spec.scenario.communication_step, spec.options.rules.end_time, force, warnings);
+  const double step = spec.scenario.communication_step;
+  check_step(step, spec.options.rules.end_time, force, warnings);
+  const double gain = spec.scenario.control.joint_rate_gain;
+  if (gain > 0.0 && step >= controller::servo_step_limit(gain)) {
+    warnings.insert(StepNames{}.step + std::string(" ") + master::model::to_text(step) +
+                    " s is at or above the joint-rate servo's stability limit " +
+                    master::model::to_text(controller::servo_step_limit(gain)) +
+                    " s (2 lambda_min / G with the paper robot's smallest joint inertia, G = controller.control.joint_rate_gain; "
+                    "docs/MODEL.md §4): the arms may oscillate and the outcome is not the model's");
+  }
 }
 
 // Every point of a design (a grid or Monte Carlo draws may vary step and end_time).

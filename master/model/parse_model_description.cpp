@@ -338,6 +338,20 @@ ScalarVariable Parser::parse_variable(const XMLElement& element, const ModelDesc
       fail(*typed, where + ": start=" + in_quotes(start) + " is not a valid " + std::string(to_string(v.type)));
     }
   }
+  // FMI 2.0 section 2.2.7: min <= start <= max. An FMU that breaks it would be refused its own
+  // start value by every --set check, so it is refused here, naming the bound.
+  if (v.min && v.max && *v.min > *v.max) {
+    fail(*typed, where + ": min " + to_text(*v.min) + " is above max " + to_text(*v.max));
+  }
+  const std::optional<double> numeric_start =
+      !v.start                                    ? std::nullopt
+      : std::holds_alternative<double>(*v.start)  ? std::optional<double>(std::get<double>(*v.start))
+      : std::holds_alternative<std::int32_t>(*v.start) ? std::optional<double>(std::get<std::int32_t>(*v.start))
+                                                       : std::nullopt;
+  if (numeric_start && ((v.min && *numeric_start < *v.min) || (v.max && *numeric_start > *v.max))) {
+    fail(*typed, where + ": start " + to_text(*numeric_start) + " is outside its own range " +
+                     (v.min ? to_text(*v.min) : std::string("-inf")) + " .. " + (v.max ? to_text(*v.max) : std::string("inf")));
+  }
   if (!v.unit.empty()) {
     const auto unit = std::find_if(model.units.begin(), model.units.end(),
                                    [&](const Unit& u) { return u.name == v.unit; });

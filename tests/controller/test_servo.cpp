@@ -58,6 +58,9 @@ TEST(ServoLoop, DefaultGainIsWellDampedAtOneMillisecond) {
   std::cout << "smallest eigenvalue over elbow angles " << worst
             << " kg m^2: h G / lambda = " << kStep * gain / worst << "\n";
   EXPECT_LT(kStep * gain / worst, 1.6);
+  // The bound the step checks warn by (servo_step_limit) is this robot's.
+  EXPECT_GE(worst, kPaperRobotSmallestJointInertia);
+  EXPECT_LT(worst, 1.1 * kPaperRobotSmallestJointInertia);
 }
 
 // Servo alone on the integrated robot: tau = G (phidot_d - phidot) with a constant phidot_d,

@@ -165,6 +165,16 @@ TEST(ModelDescription, RefusesTwoSettableVariablesWithOneValueReference) {
                                           "\"u\" (line 5) and \"p\" can both be set"}));
 }
 
+TEST(ModelDescription, RefusesAStartValueOutsideItsOwnRange) {
+  EXPECT_TRUE(contains_all(description_refusal(replaced(kValid, R"(<Real start="3"/>)", R"(<Real start="3" min="0" max="2"/>)")),
+                           {"md.xml:7: variable \"p\": start 3 is outside its own range 0 .. 2"}));
+  EXPECT_TRUE(contains_all(description_refusal(replaced(kValid, R"(<Real start="3"/>)", R"(<Real start="3" min="4"/>)")),
+                           {"md.xml:7: variable \"p\": start 3 is outside its own range 4 .. inf"}));
+  EXPECT_TRUE(contains_all(description_refusal(replaced(kValid, R"(<Real start="3"/>)", R"(<Real start="3" min="5" max="1"/>)")),
+                           {"md.xml:7: variable \"p\": min 5 is above max 1"}));
+  EXPECT_NO_THROW((void)model::parse_model_description(replaced(kValid, R"(<Real start="3"/>)", R"(<Real start="3" min="3" max="3"/>)"), "md.xml"));
+}
+
 TEST(ModelDescription, RefusesStartValuesThatAreMissingForbiddenOrMistyped) {
   EXPECT_TRUE(contains_all(description_refusal(replaced(kValid, R"(causality="input"><Real start="0"/>)", R"(causality="input"><Real/>)")),
                            {"md.xml:5: variable \"u\" needs a start value"}));

@@ -92,6 +92,29 @@ TEST_F(OptionChecks, AVariableSetTwiceThroughAnAliasIsRefused) {
                  "--set plant.init.approach_speed: the sweep varies plant.init.approach_speed (as V_h)");
 }
 
+// Case 3 at 2 ms ends in escape instead of capture: the joint-rate servo is beyond its limit.
+TEST_F(OptionChecks, AStepAboveTheServoLimitIsWarnedAbout) {
+  const Result warned = dualcap({"case", "3", "--engine", "direct", "--out", "c", "--no-figures", "--set", "run.step=0.002", "--set",
+                                 "run.end_time=0.1"});
+  EXPECT_EQ(warned.exit_code, 0) << warned.err;
+  EXPECT_NE(warned.err.find("warning: run.step 0.002 s is at or above the joint-rate servo's stability limit 0.0014 s"),
+            std::string::npos)
+      << warned.err;
+  const Result quiet = dualcap({"case", "3", "--engine", "direct", "--out", "c", "--no-figures", "--set", "run.step=0.00125", "--set",
+                                "run.end_time=0.1"});
+  EXPECT_EQ(quiet.exit_code, 0) << quiet.err;
+  EXPECT_EQ(quiet.err.find("stability limit"), std::string::npos) << quiet.err;
+}
+
+// A file-system failure reads as every other message: what, which path, why.
+TEST_F(OptionChecks, AFileSystemFailureNamesTheOperationAndThePath) {
+  write_text(work_.path() / "plain", "a file, not a folder\n");
+  const Result r = dualcap({"case", "3", "--engine", "direct", "--out", "plain/c3", "--no-figures"});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("dualcap case: error: cannot create directories plain/c3: Not a directory"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("filesystem error"), std::string::npos) << r.err;
+}
+
 // The capture system with one connection deleted: contact.tip1.x is driven by nothing.
 class StrictSystem : public OptionChecks {
  protected:

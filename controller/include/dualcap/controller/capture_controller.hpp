@@ -11,6 +11,15 @@
 
 namespace dualcap::controller {
 
+// The smallest eigenvalue of the joint inertia H* (base floating) of the paper's robot over its
+// elbow angles, kg m^2 (a stretched elbow; tests/controller/test_servo.cpp measures it). The
+// sampled rate servo is stable for h G / lambda < 2 (capture_controller.cpp): for the paper's
+// robot up to the step servo_step_limit(G).
+inline constexpr double kPaperRobotSmallestJointInertia = 0.0014;
+[[nodiscard]] constexpr double servo_step_limit(double joint_rate_gain) {
+  return 2.0 * kPaperRobotSmallestJointInertia / joint_rate_gain;
+}
+
 struct ControllerParameters {
   PathTrackingParameters tracking;
   GraspParameters grasp;  // when both hands touch, and when that is a capture (docs/MODEL.md §5.4)
