@@ -367,6 +367,8 @@ std::optional<Tally> run_pending(const SweepSettings& s, const SweepFiles& files
   std::function<void()> create_files;
   if (new_sweep) {
     create_files = [&] {
+      // The folder too appears with the first row: a sweep refused by its engine leaves none.
+      std::filesystem::create_directories(s.out_dir);
       master::write_file_atomically(files.manifest, files.manifest_text);
       master::write_file_atomically(files.table, files.header + "\n");
     };
@@ -385,7 +387,6 @@ SweepReport run_sweep(const SweepSettings& s) {
   if (!s.design) throw std::invalid_argument("sweep: no design");
   if (!s.engine && !s.isolation) throw std::invalid_argument("sweep: no engine");
   const auto start = Clock::now();
-  std::filesystem::create_directories(s.out_dir);
   const SweepFiles files = sweep_files(s);
 
   SweepReport report;

@@ -145,7 +145,7 @@ TEST_F(StrictSystem, CaseAndSweepRefuseAnUndrivenInputUnderStrict) {
                                 "--no-figures", "--progress", "none"});
   EXPECT_NE(swept.exit_code, 0) << swept.err;
   EXPECT_NE(swept.err.find(refusal), std::string::npos) << swept.err;
-  EXPECT_FALSE(std::filesystem::exists(work_.path() / "out/sweep.csv"));
+  EXPECT_FALSE(std::filesystem::exists(work_.path() / "out")) << "the refused sweep made its folder";
   const Result direct = dualcap({"case", "3", "--out", "out", "--engine", "direct", "--strict"});
   EXPECT_EQ(direct.exit_code, 2) << direct.err;
   EXPECT_NE(direct.err.find("--strict goes with --engine fmu"), std::string::npos) << direct.err;
