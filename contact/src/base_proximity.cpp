@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
-#include "validation.hpp"
+#include "dualcap/field_checks.hpp"
 
 namespace dualcap::contact {
 
 void BaseGeometry::validate() const {
-  detail::require_positive("BaseGeometry.width", width);
-  detail::require_positive("BaseGeometry.depth", depth);
+  checks::require_positive("BaseGeometry.width", width);
+  checks::require_positive("BaseGeometry.depth", depth);
 }
 
 double target_base_distance(const BaseGeometry& base, const Vec2& base_position, double base_angle,

@@ -13,19 +13,19 @@
 
 #include <cmath>
 
-#include "validation.hpp"
+#include "dualcap/field_checks.hpp"
 
 namespace dualcap::contact {
 
 void ContactParameters::validate() const {
-  detail::require_non_negative("ContactParameters.stiffness", stiffness);
-  detail::require_non_negative("ContactParameters.damping", damping);
-  detail::require_non_negative("ContactParameters.friction", friction);
-  detail::require_positive("ContactParameters.tip_radius", tip_radius);
-  detail::require_positive("ContactParameters.target_radius", target_radius);
-  detail::require_non_negative("ContactParameters.friction_regularisation", friction_regularisation);
+  checks::require_non_negative("ContactParameters.stiffness", stiffness);
+  checks::require_non_negative("ContactParameters.damping", damping);
+  checks::require_non_negative("ContactParameters.friction", friction);
+  checks::require_positive("ContactParameters.tip_radius", tip_radius);
+  checks::require_positive("ContactParameters.target_radius", target_radius);
+  checks::require_non_negative("ContactParameters.friction_regularisation", friction_regularisation);
   if (normal_law != NormalLaw::clamped && normal_law != NormalLaw::literal) {
-    detail::reject("ContactParameters.normal_law", "clamped or literal",
+    checks::reject("ContactParameters.normal_law", "clamped or literal",
                    static_cast<double>(static_cast<int>(normal_law)));
   }
 }

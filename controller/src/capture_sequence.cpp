@@ -12,7 +12,7 @@
 // did not hit last is after a single impact.
 #include "dualcap/controller/capture_sequence.hpp"
 
-#include "parameter_check.hpp"
+#include "dualcap/field_checks.hpp"
 
 namespace dualcap::controller {
 
@@ -22,7 +22,7 @@ constexpr double kTimeSlack = 1e-9;
 }  // namespace
 
 void ImpactParameters::validate() const {
-  using namespace detail;
+  using namespace checks;
   require_non_negative("impact.", "longest_impact", longest_impact);
   require_non_negative("impact.", "release_time", release_time);
 }

@@ -1,7 +1,7 @@
 // Validation of the controller's parameters; kept apart from the controller so that the
 // sequence and tracking tests need no robot model.
 #include "dualcap/controller/capture_controller.hpp"
-#include "parameter_check.hpp"
+#include "dualcap/field_checks.hpp"
 
 namespace dualcap::controller {
 
@@ -13,7 +13,7 @@ void ControllerParameters::validate() const {
   }
   grasp.validate();
   impact.validate();
-  using namespace detail;
+  using namespace checks;
   require_non_negative("", "approach_speed", approach_speed);
   require_positive("", "joint_rate_gain", joint_rate_gain);
   require_non_negative("", "hold_stiffness", hold_stiffness);

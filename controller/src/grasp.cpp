@@ -2,12 +2,12 @@
 
 #include <cmath>
 
-#include "parameter_check.hpp"
+#include "dualcap/field_checks.hpp"
 
 namespace dualcap::controller {
 
 void GraspParameters::validate() const {
-  using namespace detail;
+  using namespace checks;
   if (rule != CaptureRule::simultaneous_touch && rule != CaptureRule::held_grasp) {
     reject("grasp.", "rule", "0 (simultaneous touch) or 1 (held grasp)", static_cast<double>(rule));
   }

@@ -29,7 +29,7 @@
 
 #include <cmath>
 
-#include "parameter_check.hpp"
+#include "dualcap/field_checks.hpp"
 
 namespace dualcap::controller {
 
@@ -42,7 +42,7 @@ constexpr double kParallelSine = 1e-12;
 }  // namespace
 
 void PathTrackingParameters::validate() const {
-  using namespace detail;
+  using namespace checks;
   require_in_closed("", "tracking_angle", tracking_angle, 0.0, kPi, "finite and in [0, pi]");
   require_positive("", "speed_ratio", speed_ratio);
   require_finite("", "contact_angle", contact_angle);

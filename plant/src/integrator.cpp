@@ -8,7 +8,7 @@
 
 #include <nvector/nvector_serial.h>
 
-#include "field_error.hpp"
+#include "dualcap/field_checks.hpp"
 #include "model_evaluation.hpp"
 #include "ode_solver.hpp"
 #include "sundials_handles.hpp"
@@ -19,7 +19,7 @@ namespace {
 
 constexpr int kStateSize = 2 * kPlantDof;  // y = [q; qdot]
 
-using detail::reject_field;
+using checks::reject;
 
 bool valid_order(IntegratorMethod method, int order) {
   if (order == 0) return true;
@@ -110,10 +110,10 @@ int plant_rhs(double t, N_Vector y, N_Vector ydot, void* user_data) {
 void check_finite_state(const char* name, const PlantState& state) {
   for (int i = 0; i < kPlantDof; ++i) {
     if (!std::isfinite(state.q[i])) {
-      reject_field(std::string(name) + ".q[" + std::to_string(i) + "]", "finite", state.q[i]);
+      reject(std::string(name) + ".q[" + std::to_string(i) + "]", "finite", state.q[i]);
     }
     if (!std::isfinite(state.qdot[i])) {
-      reject_field(std::string(name) + ".qdot[" + std::to_string(i) + "]", "finite", state.qdot[i]);
+      reject(std::string(name) + ".qdot[" + std::to_string(i) + "]", "finite", state.qdot[i]);
     }
   }
 }
@@ -122,21 +122,21 @@ void check_finite_state(const char* name, const PlantState& state) {
 
 void IntegratorSettings::validate() const {
   if (!std::isfinite(relative_tolerance) || relative_tolerance <= 0.0) {
-    reject_field("relative_tolerance", "finite and > 0", relative_tolerance);
+    reject("relative_tolerance", "finite and > 0", relative_tolerance);
   }
   if (!std::isfinite(absolute_tolerance) || absolute_tolerance <= 0.0) {
-    reject_field("absolute_tolerance", "finite and > 0", absolute_tolerance);
+    reject("absolute_tolerance", "finite and > 0", absolute_tolerance);
   }
   if (max_internal_steps <= 0) {
-    reject_field("max_internal_steps", "> 0", static_cast<double>(max_internal_steps));
+    reject("max_internal_steps", "> 0", static_cast<double>(max_internal_steps));
   }
   if (method != IntegratorMethod::cvode_adams && method != IntegratorMethod::cvode_bdf &&
       method != IntegratorMethod::arkode_erk) {
-    reject_field("method", "one of cvode_adams, cvode_bdf, arkode_erk",
+    reject("method", "one of cvode_adams, cvode_bdf, arkode_erk",
                  static_cast<double>(method));
   }
   if (!valid_order(method, order)) {
-    reject_field("order", "0 or an order the method offers (Adams 1-12, BDF 1-5, ERK 2-6, 8)",
+    reject("order", "0 or an order the method offers (Adams 1-12, BDF 1-5, ERK 2-6, 8)",
                  order);
   }
 }
@@ -201,7 +201,7 @@ PlantIntegrator::PlantIntegrator(PlantIntegrator&&) noexcept = default;
 PlantIntegrator& PlantIntegrator::operator=(PlantIntegrator&&) noexcept = default;
 
 void PlantIntegrator::reset(double time, const PlantState& state) {
-  if (!std::isfinite(time)) reject_field("time", "finite", time);
+  if (!std::isfinite(time)) reject("time", "finite", time);
   check_finite_state("state", state);
   impl_->time = time;
   impl_->state = state;
@@ -270,10 +270,10 @@ IntegratorSnapshot PlantIntegrator::snapshot() const {
 }
 
 void PlantIntegrator::restore(const IntegratorSnapshot& snapshot) {
-  if (!std::isfinite(snapshot.time)) reject_field("snapshot.time", "finite", snapshot.time);
+  if (!std::isfinite(snapshot.time)) reject("snapshot.time", "finite", snapshot.time);
   check_finite_state("snapshot.state", snapshot.state);
   if (!std::isfinite(snapshot.next_step_hint) || snapshot.next_step_hint < 0.0) {
-    reject_field("snapshot.next_step_hint", "finite and >= 0", snapshot.next_step_hint);
+    reject("snapshot.next_step_hint", "finite and >= 0", snapshot.next_step_hint);
   }
   impl_->time = snapshot.time;
   impl_->state = snapshot.state;

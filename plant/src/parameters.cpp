@@ -3,17 +3,14 @@
 #include <cmath>
 #include <string>
 
-#include "field_error.hpp"
+#include "dualcap/field_checks.hpp"
 
 namespace dualcap::plant {
 namespace {
 
-using detail::reject_field;
-using detail::require_finite;
-
-void require_positive(const std::string& field, double value) {
-  if (!std::isfinite(value) || value <= 0.0) reject_field(field, "finite and > 0", value);
-}
+using checks::reject;
+using checks::require_finite;
+using checks::require_positive;
 
 LinkParameters link(double mass, double inertia, double length) {
   return {mass, inertia, length, 0.5};  // docs/MODEL.md §1.6: centres of mass at mid-length
@@ -53,7 +50,7 @@ void PlantParameters::validate() const {
       require_positive(name + ".inertia", l.inertia);
       require_positive(name + ".length", l.length);
       if (!std::isfinite(l.com_ratio) || l.com_ratio <= 0.0 || l.com_ratio > 1.0) {
-        reject_field(name + ".com_ratio", "finite and in (0, 1]", l.com_ratio);
+        reject(name + ".com_ratio", "finite and in (0, 1]", l.com_ratio);
       }
     }
   }

@@ -7,12 +7,12 @@
 #include <Eigen/LU>
 
 #include "dualcap/plant/robot_model.hpp"
-#include "field_error.hpp"
+#include "dualcap/field_checks.hpp"
 
 namespace dualcap::plant {
 namespace {
 
-using detail::require_finite;
+using checks::require_finite;
 
 constexpr double deg(double degrees) { return degrees * std::numbers::pi / 180.0; }
 
@@ -52,12 +52,12 @@ void InitialConditions::validate() const {
   // V_h derives the robot's rates: an explicit one as well would be silently overridden.
   constexpr const char* kDerived = "0 while init.approach_speed is not 0 (it derives the rates)";
   for (int i = 0; i < 3; ++i) {
-    if (base_rate[i] != 0.0) detail::reject_field(kBaseRate[i], kDerived, base_rate[i]);
+    if (base_rate[i] != 0.0) checks::reject(kBaseRate[i], kDerived, base_rate[i]);
   }
   for (int k = 0; k < kArms; ++k) {
     for (int j = 0; j < kLinksPerArm; ++j) {
       const double rate = joint_rates[kLinksPerArm * k + j];
-      if (rate != 0.0) detail::reject_field(arm_field(k, "qd", j), kDerived, rate);
+      if (rate != 0.0) checks::reject(arm_field(k, "qd", j), kDerived, rate);
     }
   }
 }
@@ -92,7 +92,7 @@ PlantState initial_state(const PlantParameters& params, const InitialConditions&
     hand_twist << init.approach_speed, 0.0, 0.0, -init.approach_speed, 0.0, 0.0;
     const Eigen::FullPivLU<Eigen::Matrix<double, 6, kArmDof>> lu(g.jstar);
     if (!lu.isInvertible()) {
-      detail::reject_field("init.approach_speed", "0 where J* is singular (at the given joint angles)",
+      checks::reject("init.approach_speed", "0 where J* is singular (at the given joint angles)",
                            init.approach_speed);
     }
     const JointVector joint_rate = lu.solve(hand_twist);
