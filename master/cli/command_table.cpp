@@ -14,6 +14,7 @@ int case_main(std::span<const std::string_view> words);
 int sweep_main(std::span<const std::string_view> words);
 int merge_main(std::span<const std::string_view> words);
 int bench_main(std::span<const std::string_view> words);
+int export_cross_check_main(std::span<const std::string_view> words);
 int reproduce_main(std::span<const std::string_view> words);
 int sweep_child_main(std::span<const std::string_view> words);
 
@@ -29,6 +30,7 @@ constexpr std::array kSubcommands{
     Subcommand{"reproduce", "the paper's sweep under Table 2 and under each variant that tests a cause of a difference, Cases 1-3, maps and REPRODUCTION.md", reproduce_main},
     Subcommand{"merge", "combine the sweep.csv of --shard K/N runs into one table, checking for duplicate or missing runs", merge_main},
     Subcommand{"sweep-child", "one run of a sweep in a child process (internal, for sweep --isolate)", sweep_child_main, false},
+    Subcommand{"export-cross-check", "write the three units in the FMI Cross-Check layout: FMU, Case 3 inputs, reference results, options, ReadMe", export_cross_check_main},
     Subcommand{"bench", "time Case 3 on each execution path (medians, ratios to the in-process baseline)", bench_main},
 };
 

@@ -19,6 +19,7 @@ dualcap_add_test(system_tests
     test_system_simulation.cpp
     test_system_cli.cpp
     test_capture_system.cpp
+    test_cross_check_export.cpp
   LIBS dualcap::master dualcap::direct libzip::zip)
 target_include_directories(system_tests PRIVATE ${master_tests_dir} ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(system_tests dualcap test_fmu_dahlquist_package test_fmu_feedthrough_package
