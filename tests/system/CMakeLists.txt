@@ -1,6 +1,7 @@
 # The master's system tests (issue 4, "Systems"): SSP reading and its refusals, stepping order
 # and algebraic loops, Gauss-Seidel vs Jacobi against analytic answers, --set and refinement on
-# systems, and the capture system from build/capture.ssp against the in-process library loop.
+# systems, the capture system from build/capture.ssp against the in-process library loop, and
+# its units exported in the FMI Cross-Check layout, each re-simulated alone (export-cross-check).
 # The test FMUs come from tests/master/test_fmus (packaged there); the capture tests skip until
 # build/capture.ssp exists (target capture_ssp, part of `all`).
 set(master_tests_dir ${CMAKE_CURRENT_SOURCE_DIR}/../master)

@@ -195,8 +195,8 @@ TEST_F(CrossCheckExport, WritesTheLayoutAndEachUnitAloneReproducesItsReference) 
     const fs::path out = out_.path() / (unit + "_out.csv");
     const auto s = dualcap({"simulate", (folder / (unit + ".fmu")).string(), "--input",
                             (folder / (unit + "_in.csv")).string(), "--start", opt["StartTime"], "--stop",
-                            opt["StopTime"], "--step", opt["StepSize"], "--output-interval", opt["OutputIntervalLength"],
-                            "--tolerance", opt["RelTol"], "--output", out.string()});
+                            opt["StopTime"], "--step", opt["StepSize"], "--output-interval",
+                            opt["OutputIntervalLength"], "--tolerance", opt["RelTol"], "--output", out.string()});
     ASSERT_EQ(s.exit_code, 0) << s.err;
     std::string where;
     const double alone = largest_deviation(ref, read_table(out), &where);
@@ -237,6 +237,15 @@ TEST_F(CrossCheckExport, RefusesAnExistingLayoutUnlessForcedAndAMissingDirectory
       dualcap({"export-cross-check", out_.path().string(), "--system", CAPTURE_SSP, "--stop", "0.1", "--force"});
   ASSERT_EQ(forced.exit_code, 0) << forced.err;
   EXPECT_NE(read_text(opt).find("StopTime, 0.1"), std::string::npos) << read_text(opt);
+
+  // References too dense for 1 MB (every step, 45 plant outputs): refused once computed, before
+  // the first file is written.
+  const fs::path fresh = out_.path() / "dense";
+  const auto dense =
+      dualcap({"export-cross-check", fresh.string(), "--system", CAPTURE_SSP, "--output-interval", "0.001"});
+  EXPECT_EQ(dense.exit_code, 2);
+  EXPECT_NE(dense.err.find("DualArmPlant_ref.csv would be"), std::string::npos) << dense.err;
+  EXPECT_FALSE(fs::exists(fresh)) << "nothing written";
 
   // Too long a run for 1 MB of inputs: refused before it runs, nothing replaced.
   const auto big =
