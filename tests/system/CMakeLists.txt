@@ -1,6 +1,7 @@
 # The master's system tests (issue 4, "Systems"): SSP reading and its refusals, stepping order
 # and algebraic loops, Gauss-Seidel vs Jacobi against analytic answers, --set and refinement on
-# systems, and the capture system from build/capture.ssp against the in-process library loop.
+# systems, the capture system from build/capture.ssp against the in-process library loop, and
+# its units exported in the FMI Cross-Check layout, each re-simulated alone (export-cross-check).
 # The test FMUs come from tests/master/test_fmus (packaged there); the capture tests skip until
 # build/capture.ssp exists (target capture_ssp, part of `all`).
 set(master_tests_dir ${CMAKE_CURRENT_SOURCE_DIR}/../master)
@@ -19,6 +20,7 @@ dualcap_add_test(system_tests
     test_system_simulation.cpp
     test_system_cli.cpp
     test_capture_system.cpp
+    test_cross_check_export.cpp
   LIBS dualcap::master dualcap::direct libzip::zip)
 target_include_directories(system_tests PRIVATE ${master_tests_dir} ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(system_tests dualcap test_fmu_dahlquist_package test_fmu_feedthrough_package
