@@ -57,12 +57,11 @@ inline EngineChoice engine_choice(const Arguments& args) {
 // numbers, only beyond a double's range: refused here with what is wrong with them.
 inline void refuse_out_of_range_sets(std::span<const std::string> sets) {
   for (const std::string& set : sets) {
-    const auto equals = set.find('=');
-    if (equals == std::string::npos) continue;
-    const std::string value = set.substr(equals + 1);
-    if (const auto range = master::model::real_range_problem(value)) {
-      throw UsageError("--set " + std::string(master::model::trim(std::string_view(set).substr(0, equals))) + ": \"" +
-                       std::string(master::model::trim(value)) + "\" " + *range);
+    const auto split = master::model::split_assignment(set);
+    if (!split) continue;
+    if (const auto range = master::model::real_range_problem(split->value)) {
+      throw UsageError("--set " + std::string(split->name) + ": \"" + std::string(master::model::trim(split->value)) + "\" " +
+                       *range);
     }
   }
 }

@@ -105,11 +105,9 @@ StartValue make_start_value(const model::ModelDescription& model, std::string_vi
 }
 
 StartValue parse_start_value(const model::ModelDescription& model, std::string_view assignment) {
-  const auto equals = assignment.find('=');
-  if (equals == std::string_view::npos || equals == 0) {
-    throw SettingError(Setting::start_value, "", model::in_quotes(assignment) + " is not NAME=VALUE");
-  }
-  return make_start_value(model, model::trim(assignment.substr(0, equals)), assignment.substr(equals + 1));
+  const auto split = model::split_assignment(assignment);
+  if (!split) throw SettingError(Setting::start_value, "", model::in_quotes(assignment) + " is not NAME=VALUE");
+  return make_start_value(model, split->name, split->value);
 }
 
 void apply_start_values(Instance& instance, std::span<const StartValue> values, StartPhase phase) {

@@ -13,6 +13,14 @@ std::string_view trim(std::string_view text) noexcept {
   return text.substr(first, last - first + 1);
 }
 
+std::optional<Assignment> split_assignment(std::string_view text) noexcept {
+  const auto equals = text.find('=');
+  if (equals == std::string_view::npos) return std::nullopt;
+  const std::string_view name = trim(text.substr(0, equals));
+  if (name.empty()) return std::nullopt;
+  return Assignment{name, text.substr(equals + 1)};
+}
+
 namespace {
 
 std::string_view without_plus(std::string_view text) noexcept {

@@ -416,12 +416,10 @@ std::optional<std::size_t> System::driver_of(const Port& port) const {
 }
 
 SystemStartValue parse_system_start_value(const System& system, std::string_view assignment) {
-  const auto equals = assignment.find('=');
-  if (equals == std::string_view::npos || equals == 0) {
-    throw SettingError(Setting::start_value, "", in_quotes(assignment) + " is not NAME=VALUE");
-  }
-  const std::string name(model::trim(assignment.substr(0, equals)));
-  const std::string_view text = assignment.substr(equals + 1);
+  const auto split = model::split_assignment(assignment);
+  if (!split) throw SettingError(Setting::start_value, "", in_quotes(assignment) + " is not NAME=VALUE");
+  const std::string name(split->name);
+  const std::string_view text = split->value;
   const auto port = system.find(name);
   const auto refused = [&](const std::string& why) { return SettingError(Setting::start_value, name, why); };
   if (!port) {

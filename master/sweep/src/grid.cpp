@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "dualcap/sweep/design.hpp"
+#include "dualcap/master/model/value_text.hpp"
 #include "text.hpp"
 
 namespace dualcap::sweep {
@@ -48,10 +49,10 @@ Grid parse_grid(std::string_view content, std::string_view source) {
     ++line_number;
     line = text::trim(line.substr(0, line.find('#')));
     if (line.empty()) continue;
-    const auto equals = line.find('=');
-    if (equals == std::string_view::npos) text::fail_at(source, line_number, "expected NAME = VALUES, got \"" + std::string(line) + "\"");
-    const std::string_view name = text::trim(line.substr(0, equals));
-    const std::string_view values = text::trim(line.substr(equals + 1));
+    const auto split = master::model::split_assignment(line);
+    if (!split) text::fail_at(source, line_number, "expected NAME = VALUES, got \"" + std::string(line) + "\"");
+    const std::string_view name = split->name;
+    const std::string_view values = text::trim(split->value);
     GridAxis axis{nullptr, {}, line_number};
     try {
       axis.parameter = &parameter_table().at(name);

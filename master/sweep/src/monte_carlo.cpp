@@ -6,6 +6,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "dualcap/master/model/value_text.hpp"
 #include "text.hpp"
 
 namespace dualcap::sweep {
@@ -65,12 +66,12 @@ std::vector<Distribution> parse_distributions(std::string_view content, std::str
     ++line_number;
     line = text::trim(line.substr(0, line.find('#')));
     if (line.empty()) continue;
-    const auto equals = line.find('=');
-    if (equals == std::string_view::npos) text::fail_at(source, line_number, "expected NAME = KIND A B, got \"" + std::string(line) + "\"");
+    const auto split = master::model::split_assignment(line);
+    if (!split) text::fail_at(source, line_number, "expected NAME = KIND A B, got \"" + std::string(line) + "\"");
     Distribution d;
     d.line = line_number;
     try {
-      d.parameter = &parameter_table().at(text::trim(line.substr(0, equals)));
+      d.parameter = &parameter_table().at(split->name);
     } catch (const std::invalid_argument& e) {
       text::fail_at(source, line_number, e.what());
     }
@@ -82,7 +83,7 @@ std::vector<Distribution> parse_distributions(std::string_view content, std::str
       }
     }
     std::vector<std::string_view> words;
-    for (std::string_view w : text::split(text::trim(line.substr(equals + 1)), ' ')) {
+    for (std::string_view w : text::split(text::trim(split->value), ' ')) {
       if (!w.empty()) words.push_back(w);
     }
     if (words.empty()) text::fail_at(source, line_number, "no distribution for " + p.name);

@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "dualcap/field_error.hpp"
+#include "dualcap/master/model/value_text.hpp"
 
 namespace dualcap::sweep {
 namespace {
@@ -495,12 +496,10 @@ double parse_value(const Parameter& parameter, std::string_view text) {
 }
 
 Assignment parse_assignment(std::string_view text) {
-  const auto equals = text.find('=');
-  if (equals == std::string_view::npos) {
-    throw std::invalid_argument("\"" + std::string(text) + "\" is not NAME=VALUE");
-  }
-  const Parameter& parameter = parameter_table().at(trim(text.substr(0, equals)));
-  return {&parameter, parse_value(parameter, text.substr(equals + 1))};
+  const auto split = master::model::split_assignment(text);
+  if (!split) throw std::invalid_argument("\"" + std::string(text) + "\" is not NAME=VALUE");
+  const Parameter& parameter = parameter_table().at(split->name);
+  return {&parameter, parse_value(parameter, split->value)};
 }
 
 std::vector<Assignment> parse_assignments(std::span<const std::string> texts) {

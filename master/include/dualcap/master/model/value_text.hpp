@@ -27,6 +27,15 @@ namespace dualcap::master::model {
 
 [[nodiscard]] std::string_view trim(std::string_view text) noexcept;
 
+// NAME=VALUE (a --set, a grid or distribution line) split at its first '=', the name trimmed;
+// nullopt without an '=' or without a name. The one place that reads the form. The value is as
+// written (a String start value keeps its blanks); numbers are read trimmed by their parsers.
+struct Assignment {
+  std::string_view name;
+  std::string_view value;
+};
+[[nodiscard]] std::optional<Assignment> split_assignment(std::string_view text) noexcept;
+
 // The shortest text that reads back as the same double ("0.1", "1e-05"), for messages.
 [[nodiscard]] std::string to_text(double value);
 // A value as text: numbers as above, booleans true/false, strings verbatim.
