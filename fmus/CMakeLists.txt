@@ -1,4 +1,4 @@
-# FMI 2.0 Co-Simulation export (issue 3): one layer implements the FMI API, each unit is a thin
+# FMI 2.0 Co-Simulation export: one layer implements the FMI API, each unit is a thin
 # adapter of a physics library that declares its variables once.
 
 # ---- The layer: declarations, units, GUID (linked into the units and the generators)

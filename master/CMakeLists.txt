@@ -1,4 +1,4 @@
-# The master (issue 4): a real FMI 2.0 co-simulation importer and the CLI `dualcap`.
+# The master: a real FMI 2.0 co-simulation importer and the CLI `dualcap`.
 #   fmi/        archive unpacking, private temporary directory, dlopen, fmi2 calls (Instance)
 #   io/         result files written atomically, paths removed at signal time
 #   model/      modelDescription.xml -> typed model

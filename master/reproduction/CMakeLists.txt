@@ -1,4 +1,4 @@
-# The comparison with the paper (issue 5): the sub-sweeps that test the plausible causes of a
+# The comparison with the paper: the sub-sweeps that test the plausible causes of a
 # difference, the paper's statements evaluated on sweep results, and REPRODUCTION.md.
 add_library(dualcap_reproduction STATIC
   src/variants.cpp

@@ -1,4 +1,4 @@
-# Cases, sweeps and their figures (issue 5): parameter names, grids, Monte Carlo designs, shards,
+# Cases, sweeps and their figures: parameter names, grids, Monte Carlo designs, shards,
 # the pluggable run engines, sweep.csv, and the calls of the figure scripts in ../figures/.
 add_library(dualcap_sweep STATIC
   src/text.cpp

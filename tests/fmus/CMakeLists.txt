@@ -1,4 +1,4 @@
-# FMI export layer and units (issue 3). The layer is tested on a test-only toy unit, through
+# FMI export layer and units. The layer is tested on a test-only toy unit, through
 # its packaged .fmu, the way an importer uses it; the three units likewise, and against their
 # physics libraries.
 

@@ -48,7 +48,7 @@ std::vector<std::string> robot_parameters(bool with_target_inertia) {
   return p;
 }
 
-// The names of issue 3, which the system description uses to connect the units.
+// The variable names the system description uses to connect the units.
 Expected expected_variables(const std::string& unit) {
   Expected e;
   if (unit == "DualArmPlant") {

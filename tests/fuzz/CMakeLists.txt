@@ -1,4 +1,4 @@
-# Fuzzing (issue 7). The harnesses (harnesses.cpp) build in every configuration, because
+# Fuzzing. The harnesses (harnesses.cpp) build in every configuration, because
 # tests/robustness replays the seed corpus and the regression inputs through them; the libFuzzer
 # executables fuzz_<harness> only with clang and DUALCAP_FUZZ=ON (the ASan+UBSan tree of
 # .ci/sanitizer-builds, which .ci/fuzz runs them from).

@@ -1,4 +1,4 @@
-# The master's tests (issue 4). The FMUs they run are written for the tests, in plain C, in
+# The master's tests. The FMUs they run are written for the tests, in plain C, in
 # test_fmus/, packaged as .fmu here at build time, and never shipped.
 
 set(test_fmu_dir ${CMAKE_CURRENT_BINARY_DIR}/fmus)

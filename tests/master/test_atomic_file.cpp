@@ -1,4 +1,4 @@
-// AtomicFile (issue 15): a result file appears whole or not at all. The target keeps its old
+// AtomicFile: a result file appears whole or not at all. The target keeps its old
 // bytes until commit(); an abandoned file (an exception, a refused run) leaves no temporary
 // behind, and neither does a signal; an output that names an input is refused.
 #include <gtest/gtest.h>

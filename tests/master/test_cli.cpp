@@ -248,7 +248,7 @@ TEST_F(Cli, CtrlCDuringARunRemovesTheTemporaryDirectory) {
   kill(pid, SIGINT);
   const auto result = testing::finish_dualcap(pid, work_.path());
   EXPECT_EQ(result.exit_code, 128 + SIGINT) << result.err;  // ended by the re-raised signal
-  // Issue 15: the unfinished results file was a temporary, removed with the FMU.
+  // The unfinished results file was a temporary, removed with the FMU.
   EXPECT_FALSE(std::filesystem::exists(work("long.csv")));
   for (const auto& entry : std::filesystem::directory_iterator(work_.path())) {
     EXPECT_EQ(entry.path().filename().string().find(".long.csv.part"), std::string::npos) << entry.path();

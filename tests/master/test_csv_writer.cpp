@@ -69,7 +69,7 @@ TEST(CsvWriter, ReportsAFileItCannotCreate) {
   EXPECT_THROW(CsvWriter(scratch.path() / "missing-dir" / "out.csv"), std::runtime_error);
 }
 
-// Issue 15: an existing results file is replaced only by a run that started; one refused before
+// An existing results file is replaced only by a run that started; one refused before
 // on_start (bad settings, a bad start value) leaves it byte for byte, and a failed run keeps the
 // rows it wrote up to the failure.
 TEST(CsvWriter, ARunThatNeverStartedLeavesTheOldFile) {

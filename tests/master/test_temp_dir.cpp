@@ -88,7 +88,7 @@ void expect_removed_on(int signal_number) {
 
 TEST(TempDir, IsRemovedOnSigterm) { expect_removed_on(SIGTERM); }
 TEST(TempDir, IsRemovedOnSigint) { expect_removed_on(SIGINT); }
-// Issue 15: a closed terminal (SIGHUP) and a closed reader (SIGPIPE) clean up as well.
+// A closed terminal (SIGHUP) and a closed reader (SIGPIPE) clean up as well.
 TEST(TempDir, IsRemovedOnSighup) { expect_removed_on(SIGHUP); }
 TEST(TempDir, IsRemovedOnSigpipe) { expect_removed_on(SIGPIPE); }
 

@@ -1,4 +1,4 @@
-# Reliability and security (issue 7): misuse of our FMUs by random FMI call sequences,
+# Reliability and security: misuse of our FMUs by random FMI call sequences,
 # numerical faults inside fmi2DoStep, and bad command-line values and files refused by
 # `dualcap` without leaving temporary files behind. The fuzz regression inputs live in
 # tests/fuzz/ and run here through the same parsers (test_fuzz_regressions.cpp).
@@ -72,7 +72,7 @@ target_compile_definitions(robustness_sweep_isolation PRIVATE
   TEST_FMU_SOURCE_DIR="${_master_tests}/test_fmus"
   TEST_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/scratch")
 
-# Issue 15, reliability at the edges of a run (edges/): a refused run of any command leaves the
+# Reliability at the edges of a run (edges/): a refused run of any command leaves the
 # files in its output paths byte for byte; SIGHUP, SIGPIPE and a closed reader leave no
 # temporary folder and no half row; steps that do not fit the run, undriven inputs, non-finite
 # results and the messages that misled; the figure scripts ended with the command that a signal

@@ -1,4 +1,4 @@
-// Bad command-line values and input tables (issue 7), beyond tests/master/test_cli.cpp (which
+// Bad command-line values and input tables, beyond tests/master/test_cli.cpp (which
 // has: unknown option, non-numeric --stop, a missing value, a repeated flag, unknown/
 // output/non-numeric --set, a non-numeric CSV cell, a zero step, an unknown --variables name):
 // each one refused with exit 2, one message on stderr, nothing on stdout, and TMPDIR left
@@ -61,10 +61,10 @@ TEST_F(CliRefusals, BadTimesAndNumbers) {
   expect_usage_error({"simulate", d, "--stop", "nan"}, e + "--stop: \"nan\" is not a finite number");
   expect_usage_error({"simulate", d, "--start", "NaN"}, e + "--start: \"NaN\" is not a finite number");
   expect_usage_error({"simulate", d, "--stop", "inf"}, e + "--stop: \"inf\" is not a finite number");
-  // Issue 15: a number beyond a double's range is called that, not "not a number".
+  // A number beyond a double's range is called that, not "not a number".
   expect_usage_error({"simulate", d, "--stop", "1e400"}, e + "--stop: \"1e400\" is beyond the range of a double");
   expect_usage_error({"simulate", d, "--step", "-inf"}, e + "--step: \"-inf\" is not a finite number");
-  // Issue 15: far fewer steps than the grid's 1e12 guard are refused, unless --force.
+  // Far fewer steps than the grid's 1e12 guard are refused, unless --force.
   expect_usage_error({"simulate", d, "--step", "1e-300", "--stop", "1"},
                      e + "--step 1e-300 s over the run from start to stop (1 s) is");
   expect_usage_error({"simulate", d, "--step", "1e-300", "--stop", "1", "--force"},

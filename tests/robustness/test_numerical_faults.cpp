@@ -1,4 +1,4 @@
-// Numerical faults inside fmi2DoStep (issue 7): an integrator that fails (a budget of one
+// Numerical faults inside fmi2DoStep: an integrator that fails (a budget of one
 // internal step, NaN or huge inputs) ends the step with fmi2Discard or fmi2Error, says why
 // through the logger, and fmi2GetRealStatus(fmi2LastSuccessfulTime) gives the last time that
 // was reached; the instance stays usable for reset and free.

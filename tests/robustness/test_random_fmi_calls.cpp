@@ -1,4 +1,4 @@
-// Misuse of our FMUs (issue 7): for many seeds, a random sequence of FMI calls on each packaged
+// Misuse of our FMUs: for many seeds, a random sequence of FMI calls on each packaged
 // unit — every entry point, value references in and out of range, NULL where the API takes a
 // pointer, NaN and infinite values, FMU states freed twice, truncated and corrupted serialized
 // states. The expected status of each call comes from the standard's state machine

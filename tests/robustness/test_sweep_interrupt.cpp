@@ -111,7 +111,7 @@ TEST_P(SweepInterrupt, ASecondSignalEndsAHangingThreadedSweep) {
   EXPECT_TRUE(tmp_.empty()) << tmp_.listing();
 }
 
-// Issue 15: a closed terminal (SIGHUP) and kill -PIPE end a sweep in the same order.
+// A closed terminal (SIGHUP) and kill -PIPE end a sweep in the same order.
 INSTANTIATE_TEST_SUITE_P(Signals, SweepInterrupt, ::testing::Values(SIGINT, SIGTERM, SIGHUP, SIGPIPE), signal_name);
 
 TEST(SweepInterruptKill, ChildrenDieWithASigkilledParent) {

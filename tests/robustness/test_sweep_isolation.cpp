@@ -135,7 +135,7 @@ TEST_F(SweepIsolation, AChildThatCannotMakeItsEngineStopsTheSweepLikeAWorkerThre
   EXPECT_EQ(threads.exit_code, 1) << threads.err;
   EXPECT_EQ(isolated.exit_code, 1) << isolated.err;
   EXPECT_NE(isolated.err.find("broken.ssd"), std::string::npos) << isolated.err;
-  // Issue 15: no header-only sweep.csv (nor sweep.json) that would refuse the fixed command.
+  // No header-only sweep.csv (nor sweep.json) that would refuse the fixed command.
   EXPECT_FALSE(std::filesystem::exists(work_ / "isolated/sweep.csv"));
   EXPECT_FALSE(std::filesystem::exists(work_ / "threads/sweep.csv"));
   EXPECT_FALSE(std::filesystem::exists(work_ / "isolated/sweep.json"));

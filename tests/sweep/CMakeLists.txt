@@ -1,4 +1,4 @@
-# Cases, sweeps, shards and figures (issue 5). test_sweep runs the library in-process;
+# Cases, sweeps, shards and figures. test_sweep runs the library in-process;
 # test_sweep_cli runs the dualcap executable as a user does (and the figure scripts).
 dualcap_add_test(test_sweep
   SOURCES test_parameter_table.cpp test_grid.cpp test_shard.cpp test_monte_carlo.cpp

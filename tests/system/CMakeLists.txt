@@ -1,4 +1,4 @@
-# The master's system tests (issue 4, "Systems"): SSP reading and its refusals, stepping order
+# The master's system tests: SSP reading and its refusals, stepping order
 # and algebraic loops, Gauss-Seidel vs Jacobi against analytic answers, --set and refinement on
 # systems, and the capture system from build/capture.ssp against the in-process library loop.
 # The test FMUs come from tests/master/test_fmus (packaged there); the capture tests skip until

@@ -136,7 +136,7 @@ TEST_F(SystemCli, RefusesBadFlagsWithExitTwo) {
       {{"--algorithm", "newton"}, "--algorithm: \"newton\" is not gauss-seidel or jacobi"},
       {{"--refine-step", "0.01"}, "--refine-while SIGNAL and --refine-step H go together"},
       {{"--refine-while", "ode.x", "--refine-step", "0.001"}, "the signal is Real, not Boolean"},
-      // Issue 15: a refinement step no finer than the step would silently refine nothing.
+      // A refinement step no finer than the step would silently refine nothing.
       {{"--refine-while", "ode.x", "--refine-step", "0.01"}, "--refine-step 0.01 is not finer than the communication step 0.01"},
       {{"--refine-while", "ode.x", "--refine-step", "0.1"}, "--refine-step 0.1 is not finer than the communication step"},
       {{"--input", "in.csv"}, "--input drives the inputs of a single FMU"},

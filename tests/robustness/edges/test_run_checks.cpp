@@ -1,12 +1,12 @@
-// Issue 15, classes 3-6, each through the `dualcap` a user runs:
-//  3. a step that does not fit the run is refused (longer than the run, more steps than the
+// Reliability at the edges of a run, each through the `dualcap` a user runs:
+//  1. a step that does not fit the run is refused (longer than the run, more steps than the
 //     limit unless --force), one far outside the accuracy table's range is warned about; case's
 //     --output-interval obeys simulate's rule; --refine-step no finer than --step is refused;
-//  4. a component input that no connection drives is a warning, an error under --strict, and
+//  2. a component input that no connection drives is a warning, an error under --strict, and
 //     `dualcap info SYSTEM` lists it;
-//  5. a non-finite value in an output row ends the run naming the variable and the time, with
+//  3. a non-finite value in an output row ends the run naming the variable and the time, with
 //     the rows before it kept;
-//  6. the messages that misled, one test each.
+//  4. the messages that misled, one test each.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Issue 15, class 2: a run ended by SIGHUP (a closed terminal), SIGPIPE (a closed reader of
+// A run ended by SIGHUP (a closed terminal), SIGPIPE (a closed reader of
 // its output) or SIGQUIT (Ctrl-\) leaves no temporary folder (dualcap-fmu-*, dualcap-ssp-*)
 // in its TMPDIR and no half row in any CSV, like SIGINT and SIGTERM; with SIGPIPE ignored, the
 // failed write to standard output ends the run the same way, with a message. (Threaded and

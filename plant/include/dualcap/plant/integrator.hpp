@@ -27,7 +27,7 @@ struct IntegratorSettings {
   // Method order, 0 = the method's default: CVODE its maximum order; ERKStep Bogacki-Shampine
   // 3(2), which is first same as last (docs/INTEGRATOR.md). Otherwise CVODE: maximum order
   // (Adams 1-12, BDF 1-5); ERKStep: ARKODE's default table of that order (2, 3, 4, 5, 6 or 8;
-  // 3 is Bogacki-Shampine again, 4 Zonneveld 4(3), the default before issue 14).
+  // 3 is Bogacki-Shampine again, 4 Zonneveld 4(3), the earlier default).
   int order = 0;
   void validate() const;             // throws std::invalid_argument naming the field
 };
