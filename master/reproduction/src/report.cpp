@@ -110,14 +110,10 @@ std::string count_of(const std::vector<VariantResult>& results, const std::strin
 void default_reading(std::string& out) {
   out += "## The default reading\n\n";
   out +=
-      "The capture sequence as docs/MODEL.md §4 and §5.4 argue it from the paper and the physics, before any score: "
-      "held arms that hold (a joint stiffness about a reference that keeps the hand still in the inertial frame), "
-      "an impact that ends (at the latest after the longest possible single impact, 0.25 s), a target at rest "
-      "approached at V_h, a grasp that closes in relative to the robot and is confirmed when held, theta_h's sense "
-      "chosen by the first confluence point (mirror-symmetric), and the target started 10 mm towards hand 2 so that "
-      "one hand touches first (docs/MODEL.md §2). Tables 1 and 2 stay as printed; no parameter was tuned to a "
-      "statement. The variant `earlier` sets every one of these choices back; `only_X` adds one choice to `earlier`, "
-      "`without_X` removes one from the default (the ablation below).\n\n";
+      "The default reading is argued once, in docs/MODEL.md (§2 the start, §4 the capture sequence, §5.4 the "
+      "grasp), from the paper and the physics before any score; Tables 1 and 2 stay as printed and no parameter was "
+      "tuned to a statement. The variant `earlier` sets each of its choices back; `only_X` adds one choice to "
+      "`earlier`, `without_X` removes one from the default (the ablation below).\n\n";
 }
 
 // The ablation: each choice alone on the earlier reading and removed from the default.
