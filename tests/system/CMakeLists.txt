@@ -1,4 +1,4 @@
-# The master's system tests (issue 4, "Systems"): SSP reading and its refusals, stepping order
+# The master's system tests: SSP reading and its refusals, stepping order
 # and algebraic loops, Gauss-Seidel vs Jacobi against analytic answers, --set and refinement on
 # systems, the capture system from build/capture.ssp against the in-process library loop, and
 # its units exported in the FMI Cross-Check layout, each re-simulated alone (export-cross-check).
