@@ -88,39 +88,40 @@ void list_variants() {
 }
 
 // The figure scripts run beside the next sweep: drawn one after the other they left a core idle
-// for about a minute of the main job. At most kPending at a time; all are waited for before
-// the report is written, and a failed one fails the command then.
+// for about a minute of the main job. They all run in one Python process (sweep::FigureServer),
+// which starts the interpreter and imports matplotlib once instead of about twenty times. At
+// most kPending jobs are waiting at a time, so that the figures do not fall far behind the
+// sweeps; all are waited for before the report is written, and a failed one fails the command
+// then.
 class FigureQueue {
  public:
-  // After `stop` the scripts are ended (SignalTerminatedChild::terminate_all) and their ends
-  // are not failures: the interruption is reported instead.
+  // After `stop` the server is ended (SignalTerminatedChild::terminate_all) and the ends of its
+  // jobs are not failures: the interruption is reported instead.
   explicit FigureQueue(std::stop_token stop) : stop_(std::move(stop)) {}
   void draw(const char* script, const std::vector<std::string>& arguments, std::string what) {
-    if (pending_.size() >= kPending) finish_oldest();
-    pending_.push_back({sweep::start_figure_script(script, arguments), std::move(what)});
+    if (what_.size() >= kPending) finish_oldest();
+    server_.submit(script, arguments);
+    what_.push_back(std::move(what));
   }
   void finish_all() {
-    while (!pending_.empty()) finish_oldest();
+    while (!what_.empty()) finish_oldest();
   }
 
  private:
   static constexpr std::size_t kPending = 2;
-  struct Pending {
-    sweep::FigureProcess process;
-    std::string what;
-  };
   void finish_oldest() {
-    Pending oldest = std::move(pending_.front());
-    pending_.pop_front();
-    const sweep::FigureRun figures = oldest.process.wait();
+    const std::string what = std::move(what_.front());
+    what_.pop_front();
+    const sweep::FigureRun figures = server_.wait_oldest();
     if (stop_.stop_requested()) return;
-    if (!figures.made()) std::fprintf(stderr, "dualcap reproduce: %s: %s\n", oldest.what.c_str(), figures.message.c_str());
+    if (!figures.made()) std::fprintf(stderr, "dualcap reproduce: %s: %s\n", what.c_str(), figures.message.c_str());
     if (figures.status == sweep::FigureRun::Status::failed) {
-      throw std::runtime_error(oldest.what + ": the figure script failed");
+      throw std::runtime_error(what + ": the figure script failed");
     }
   }
   std::stop_token stop_;
-  std::deque<Pending> pending_;
+  sweep::FigureServer server_;
+  std::deque<std::string> what_;  // of each job the server has, oldest first
 };
 
 // The progress lines are flushed as they come. The signal watcher keeps SIGPIPE blocked, so a

@@ -201,14 +201,16 @@ def animation(tr, out, frames, fps):
                                                         duration=int(1000 / fps), loop=0))
 
 
-def main():
+def main(argv=None):
+    """Draws from the command line's arguments (argv, without the script's name; None: sys.argv);
+    returns the exit status. figure_server.py calls it for each job."""
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("directory")
     parser.add_argument("--snapshots", type=int, default=6, help="instants in snapshots.png (default 6)")
     parser.add_argument("--frames", type=int, default=150, help="at most this many GIF frames (default 150)")
     parser.add_argument("--fps", type=float, default=15.0)
     parser.add_argument("--no-gif", action="store_true")
-    args = parser.parse_args()
+    args = parser.parse_args(argv)
     dp.require_matplotlib()
     tr = Trajectory(args.directory)
     if len(tr) == 0:
@@ -225,4 +227,4 @@ def main():
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(main(sys.argv[1:]))

@@ -10,7 +10,10 @@ import sys
 import tempfile
 
 # SIGTERM as SystemExit, so that an ended script still removes its temporary file (save_atomically).
-signal.signal(signal.SIGTERM, lambda number, frame: sys.exit(128 + number))
+# Not over a handler already installed: figure_server.py's, which tells an ending server from a
+# job's own sys.exit().
+if not callable(signal.getsignal(signal.SIGTERM)):
+    signal.signal(signal.SIGTERM, lambda number, frame: sys.exit(128 + number))
 
 # Figs. 12-17 of the paper: green capture, red collision with the base, orange getting away.
 OUTCOME_COLOURS = {

@@ -73,11 +73,13 @@ def legend_handles():
     return [Patch(facecolor=dp.OUTCOME_COLOURS[o], label=dp.OUTCOME_LABELS[o]) for o in dp.OUTCOMES]
 
 
-def main():
+def main(argv=None):
+    """Draws from the command line's arguments (argv, without the script's name; None: sys.argv);
+    returns the exit status. figure_server.py calls it for each job."""
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("sweep_csv")
     parser.add_argument("--out", default=None, help="directory for the PNGs (default: beside the CSV)")
-    args = parser.parse_args()
+    args = parser.parse_args(argv)
     out = args.out or os.path.dirname(os.path.abspath(args.sweep_csv))
     os.makedirs(out, exist_ok=True)
 
@@ -147,4 +149,4 @@ def main():
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(main(sys.argv[1:]))

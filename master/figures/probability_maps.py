@@ -43,11 +43,13 @@ def write_table_to(cells, path):
                        [f"{outcomes.count(o) / n:.4f}" for o in SHOWN] + [outcomes.count("failed")])
 
 
-def main():
+def main(argv=None):
+    """Draws from the command line's arguments (argv, without the script's name; None: sys.argv);
+    returns the exit status. figure_server.py calls it for each job."""
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("sweep_csv")
     parser.add_argument("--out", default=None, help="directory for the PNG and CSV (default: beside the sweep)")
-    args = parser.parse_args()
+    args = parser.parse_args(argv)
     out = args.out or os.path.dirname(os.path.abspath(args.sweep_csv))
     os.makedirs(out, exist_ok=True)
     rows = dp.read_csv(args.sweep_csv)
@@ -98,4 +100,4 @@ def main():
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(main(sys.argv[1:]))

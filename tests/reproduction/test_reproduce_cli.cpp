@@ -3,6 +3,7 @@
 // on the written tables), what we get for the cases, --report-only, and its refusals.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <map>
 #include <string>
 #include <vector>
@@ -146,6 +147,40 @@ TEST(ReproduceCommand, EveryFigureScriptEndsBeforeTheCommandAndAFailedOneFailsIt
   EXPECT_EQ(failed.exit_code, 1) << failed.out << failed.err;
   EXPECT_NE(failed.err.find("table2 case 1: the figure script failed"), std::string::npos) << failed.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "out2" / "REPRODUCTION.md"));
+}
+
+// All the figure jobs of a reproduction are drawn by one Python process: DUALCAP_PYTHON is a
+// wrapper that counts its starts, for five jobs (the outcome maps, three cases, the probability
+// maps) of stand-in scripts of the real kind (main(argv) returns the status).
+TEST(ReproduceCommand, DrawsEveryFigureFromOnePythonProcess) {
+  ScratchDir dir("reproduce-one-python");
+  support::write_text(dir / "one.grid",
+                      "controller.control.tracking_angle = 65\ncontroller.control.speed_ratio = 7\nV_h = 0.25\n");
+  std::filesystem::create_directories(dir / "scripts");
+  const std::string marks =
+      "import os, sys\n"
+      "def main(argv):\n"
+      "    open(os.path.join(argv[-1], 'drawn-by-' + os.path.basename(sys.argv[0])), 'w').close()\n"
+      "    return 0\n";
+  for (const char* script : {"outcome_maps.py", "case_figures.py", "probability_maps.py"}) {
+    support::write_text(dir / "scripts" / script, marks);
+  }
+  support::write_text(dir / "python", "#!/bin/sh\necho started >> '" + (dir / "starts").string() +
+                                          "'\nexec /usr/bin/python3 \"$@\"\n");
+  std::filesystem::permissions(dir / "python", std::filesystem::perms::owner_all);
+  const std::map<std::string, std::string> env{{"DUALCAP_FIGURES_DIR", (dir / "scripts").string()},
+                                               {"DUALCAP_PYTHON", (dir / "python").string()}};
+  const auto r = support::run_process(DUALCAP_EXE,
+                                      {"reproduce", "--grid", "one.grid", "--variants", "baseline", "--engine", "direct",
+                                       "--draws", "1", "--progress", "none", "--out", "out"},
+                                      dir.path(), env);
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "table2" / "drawn-by-outcome_maps.py"));
+  for (const char* c : {"case1", "case2", "case3"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir / "out" / "table2" / c / "drawn-by-case_figures.py")) << c;
+  }
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "probability" / "drawn-by-probability_maps.py"));
+  EXPECT_EQ(support::lines_of(support::read_text(dir / "starts")).size(), 1u) << "Python started once a job";
 }
 
 TEST(ReproduceCommand, RefusesBadInputWithOneMessage) {

@@ -6,8 +6,11 @@
 
 #include <sys/types.h>
 
+#include <cstddef>
+#include <deque>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <utility>
@@ -61,6 +64,49 @@ class FigureProcess {
 // exits 3 (matplotlib missing: the scripts check), is `skipped`; any other exit status is
 // `failed`; the script's own output goes to this process's stdout/stderr.
 [[nodiscard]] FigureProcess start_figure_script(const std::string& script, std::span<const std::string> arguments);
+
+// Many figure jobs drawn by one Python process (figure_server.py) one after the other, in the
+// order they are given: the interpreter starts and matplotlib is imported once, not once a job.
+// submit() hands a job over and returns at once (reproduce runs the next sweep meanwhile);
+// wait_oldest() waits for the oldest job not yet waited for and gives its outcome as
+// start_figure_script would have (made, skipped with the same messages, failed with the script's
+// exit status). The process starts with the first job and, like a FigureProcess, is sent SIGTERM
+// (master::SignalTerminatedChild) when dualcap ends by a signal; SignalTerminatedChild::
+// terminate_all() ends it too, and then every job still waited for fails. Destroying the server
+// lets it finish the jobs it has and waits for it. The server is figure_server.py from
+// $DUALCAP_FIGURES_DIR if that holds one, else the one in the source tree, so that a directory
+// of replacement scripts need not carry it.
+class FigureServer {
+ public:
+  FigureServer() = default;
+  FigureServer(const FigureServer&) = delete;
+  FigureServer& operator=(const FigureServer&) = delete;
+  ~FigureServer();
+
+  void submit(const std::string& script, std::span<const std::string> arguments);
+  // Jobs submitted and not yet waited for.
+  [[nodiscard]] std::size_t pending() const noexcept { return jobs_.size(); }
+  // The oldest pending job's outcome; a job that cannot be waited for (none pending) is failed.
+  [[nodiscard]] FigureRun wait_oldest();
+
+ private:
+  struct Job {
+    std::string script;
+    std::optional<FigureRun> decided;  // known without the server: no interpreter, no script, ...
+  };
+  [[nodiscard]] std::optional<FigureRun> start();
+  // Closes the channel and reaps the process (the server ends at the end of its input, after
+  // the jobs it has); its exit status (128 + N: signal N), -1 when none ran or it cannot be known.
+  int stop() noexcept;
+  // Fails `running` and every pending job not yet decided: the server ended without answering.
+  void abandon(int exit_status, Job* running);
+  [[nodiscard]] bool read_answer(int& status);
+  pid_t pid_ = -1;
+  int channel_ = -1;     // our end of the socket the jobs and their answers go through
+  std::string received_;  // what the server has answered beyond the answers read
+  std::deque<Job> jobs_;
+  std::unique_ptr<master::SignalTerminatedChild> on_signal_;  // registered while pid_ runs
+};
 
 // start_figure_script, then wait.
 [[nodiscard]] FigureRun run_figure_script(const std::string& script, std::span<const std::string> arguments);
