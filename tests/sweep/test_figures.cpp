@@ -84,7 +84,8 @@ class FigureServerJobs : public FigureScripts {
   void SetUp() override {
     FigureScripts::SetUp();
     if (IsSkipped()) return;
-    write_text(dir_ / "python", "#!/bin/sh\necho started >> '" + (dir_ / "starts").string() + "'\nexec /usr/bin/python3 \"$@\"\n");
+    write_text(dir_ / "python",
+               "#!/bin/sh\necho started >> '" + (dir_ / "starts").string() + "'\nexec /usr/bin/python3 \"$@\"\n");
     std::filesystem::permissions(dir_ / "python", std::filesystem::perms::owner_all);
     setenv("DUALCAP_PYTHON", (dir_ / "python").c_str(), 1);
     // A script of the real kind: main(argv) returns the status, the top level only defines.

@@ -181,7 +181,8 @@ std::optional<FigureRun> FigureServer::start() {
   std::filesystem::path server = figures_directory() / "figure_server.py";
   if (!std::filesystem::exists(server)) server = std::filesystem::path(DUALCAP_FIGURES_SOURCE_DIR) / "figure_server.py";
   if (!std::filesystem::exists(server)) {
-    return FigureRun{FigureRun::Status::skipped, "figures skipped: " + server.string() + " not found (set DUALCAP_FIGURES_DIR)"};
+    return FigureRun{FigureRun::Status::skipped,
+                     "figures skipped: " + server.string() + " not found (set DUALCAP_FIGURES_DIR)"};
   }
   // A socket, not pipes: its writes take MSG_NOSIGNAL, so that a server that has died is an
   // error here (EPIPE) and not a SIGPIPE, which reproduce's signal watcher takes as a stop.
@@ -192,20 +193,22 @@ std::optional<FigureRun> FigureServer::start() {
     return FigureRun{FigureRun::Status::failed, std::string("figures failed: no socket for the figure server: ") +
                                                     std::strerror(errno)};
   }
+  int error = 0;
   if (ends[1] == kServerChannel) {  // dup2 onto itself would leave close-on-exec set
     const int moved = fcntl(ends[1], F_DUPFD_CLOEXEC, kServerChannel + 1);
+    error = moved < 0 ? errno : 0;
     close(ends[1]);
     ends[1] = moved;
   }
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, ends[1], kServerChannel);
   pid_t pid = 0;
-  const int error = ends[1] < 0 ? errno
-                                : spawn_python({python, server.string(), "--channel", std::to_string(kServerChannel)},
-                                               &actions, pid);
-  posix_spawn_file_actions_destroy(&actions);
-  if (ends[1] >= 0) close(ends[1]);
+  if (error == 0) {
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_adddup2(&actions, ends[1], kServerChannel);
+    error = spawn_python({python, server.string(), "--channel", std::to_string(kServerChannel)}, &actions, pid);
+    posix_spawn_file_actions_destroy(&actions);
+    close(ends[1]);
+  }
   if (error != 0) {
     close(ends[0]);
     return FigureRun{FigureRun::Status::skipped, "figures skipped: cannot start " + python + ": " + std::strerror(error)};
@@ -230,7 +233,9 @@ void FigureServer::abandon(int exit_status, Job* running) {
                           : exit_status > 128 ? "was ended by signal " + std::to_string(exit_status - 128)
                                               : "exited with status " + std::to_string(exit_status);
   const auto fail = [&](Job& job, const char* when) {
-    if (!job.decided) job.decided = FigureRun{FigureRun::Status::failed, "figures failed: the figure server " + how + when + job.script};
+    if (!job.decided) {
+      job.decided = FigureRun{FigureRun::Status::failed, "figures failed: the figure server " + how + when + job.script};
+    }
   };
   if (running != nullptr) fail(*running, " while drawing ");
   for (Job& job : jobs_) fail(job, " before drawing ");
@@ -241,7 +246,8 @@ void FigureServer::submit(const std::string& script, std::span<const std::string
   Job job{script, std::nullopt};
   if (pid_ < 0) job.decided = start();
   if (!job.decided && !std::filesystem::exists(path)) {
-    job.decided = FigureRun{FigureRun::Status::skipped, "figures skipped: " + path.string() + " not found (set DUALCAP_FIGURES_DIR)"};
+    job.decided = FigureRun{FigureRun::Status::skipped,
+                            "figures skipped: " + path.string() + " not found (set DUALCAP_FIGURES_DIR)"};
   }
   if (!job.decided) {
     std::string line = "{\"script\": " + json_string(path.string()) + ", \"args\": [";
