@@ -141,6 +141,28 @@ TEST_F(FigureServerJobs, ManyJobsStartPythonOnceAndAFailedJobDoesNotStopTheNext)
   EXPECT_EQ(waitpid(-1, nullptr, WNOHANG), -1) << "the server was not reaped";
 }
 
+// What a job changes in matplotlib does not reach the next one: its open figures are closed and
+// its rcParams put back.
+TEST_F(FigureServerJobs, MatplotlibStateDoesNotLeakBetweenJobs) {
+  if (!support::python_has_matplotlib()) GTEST_SKIP() << "no matplotlib in /usr/bin/python3";
+  write_text(dir_ / "changes.py",
+             "import matplotlib\nmatplotlib.use('Agg')\nimport matplotlib.pyplot as plt\n"
+             "def main(argv):\n"
+             "    matplotlib.rcParams['lines.linewidth'] = 9.0\n"
+             "    plt.figure()\n"
+             "    return 0\n");
+  write_text(dir_ / "checks.py",
+             "import matplotlib\nimport matplotlib.pyplot as plt\n"
+             "def main(argv):\n"
+             "    return 0 if matplotlib.rcParams['lines.linewidth'] == 1.5 and not plt.get_fignums() else 1\n");
+  FigureServer server;
+  server.submit("changes.py", {});
+  server.submit("checks.py", {});
+  EXPECT_EQ(server.wait_oldest().status, FigureRun::Status::made);
+  const FigureRun checked = server.wait_oldest();
+  EXPECT_EQ(checked.status, FigureRun::Status::made) << checked.message;
+}
+
 // A server ended under its jobs (terminate_all, as reproduce does on a signal) fails the job it
 // was drawing and those after it; the next job starts another server.
 TEST_F(FigureServerJobs, AnEndedServerFailsItsJobsAndTheNextJobStartsAnother) {
