@@ -22,6 +22,7 @@ add_library(dualcap_master STATIC
   fmi/temp_dir.cpp
   io/signal_cleanup.cpp
   io/atomic_file.cpp
+  io/text_out.cpp
   model/model_description.cpp
   model/parse_model_description.cpp
   model/value_text.cpp

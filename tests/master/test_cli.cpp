@@ -55,7 +55,7 @@ std::vector<std::string> cells(const std::string& line) {
   return result;
 }
 
-using testing::printf_17g;
+using testing::shortest_text;
 
 TEST_F(Cli, WithoutACommandPrintsUsageAndExits2) {
   const auto none = dualcap({});
@@ -119,9 +119,9 @@ TEST_F(Cli, SimulateWritesTheCrossCheckCsv) {
     const auto c = cells(rows[n]);
     ASSERT_EQ(c.size(), 2u) << rows[n];
     const double t = n == rows.size() - 1 ? 1.0 : static_cast<double>(n - 1) * 0.1;
-    EXPECT_EQ(c[0], printf_17g(t));
+    EXPECT_EQ(c[0], shortest_text(t));
     const double x = std::strtod(c[1].c_str(), nullptr);
-    EXPECT_EQ(c[1], printf_17g(x)) << "not %.17g";
+    EXPECT_EQ(c[1], shortest_text(x)) << "not the shortest round-trip text";
     // The FMU's RK4 at z = -k h = -0.2 multiplies x by R(z) = 1 + z + z^2/2 + z^3/6 + z^4/24 per step.
     const double z = -0.2;
     const double amplification = 1 + z + z * z / 2 + z * z * z / 6 + z * z * z * z / 24;

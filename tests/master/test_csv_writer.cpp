@@ -1,7 +1,13 @@
-// The results CSV, byte for byte: quoted header, %.17g numbers, 0/1 booleans, quoted strings.
+// The results CSV, byte for byte: quoted header, shortest round-trip numbers, 0/1 booleans, quoted strings.
 #include <gtest/gtest.h>
 
 #include <array>
+#include <bit>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <limits>
 #include <clocale>
 #include <cstdio>
 #include <filesystem>
@@ -17,14 +23,30 @@ namespace {
 
 using model::VariableType;
 
-using testing::printf_17g;
-
-TEST(CsvWriter, FormatsNumbersLikePrintf17g) {
-  for (const double value : {0.0, 0.1, 1.0 / 3.0, -2.5, 1e-300, 6.02214076e23, 1e21, 123456789012345678.0, 5e-324, -1e-7}) {
-    EXPECT_EQ(format_number(value), printf_17g(value)) << value;
+TEST(CsvWriter, NumbersReadBackBitForBit) {
+  // The shortest text that reads back as the same double: also the values a run never writes
+  // (it refuses non-finite rows), so the formatter itself is checked for them.
+  const double specials[] = {0.0, -0.0, 0.1, 1.0 / 3.0, -2.5, 1e-300, 6.02214076e23, 1e21, 123456789012345678.0,
+                             5e-324, 2.2250738585072009e-308, std::numeric_limits<double>::min(),
+                             std::numeric_limits<double>::max(), -std::numeric_limits<double>::max(),
+                             std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), -1e-7};
+  for (const double value : specials) {
+    const std::string text = format_number(value);
+    double back = 0.0;
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), back);
+    EXPECT_EQ(error, std::errc()) << text;
+    EXPECT_EQ(end, text.data() + text.size()) << text;
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(back), std::bit_cast<std::uint64_t>(value)) << text;
+    EXPECT_EQ(std::strtod(text.c_str(), nullptr), value) << text;  // what other tools' readers do
   }
+  const std::string nan = format_number(std::numeric_limits<double>::quiet_NaN());
+  double back = 0.0;
+  std::from_chars(nan.data(), nan.data() + nan.size(), back);
+  EXPECT_TRUE(std::isnan(back)) << nan;
   EXPECT_EQ(format_number(3.0), "3");
-  EXPECT_EQ(format_number(0.1), "0.10000000000000001");
+  EXPECT_EQ(format_number(0.1), "0.1");  // fewer digits than %.17g's 0.10000000000000001
+  EXPECT_EQ(format_number(-0.0), "-0");
+  EXPECT_EQ(format_number(5e-324), "5e-324");
 }
 
 TEST(CsvWriter, WritesTheCrossCheckForm) {
@@ -48,8 +70,8 @@ TEST(CsvWriter, WritesTheCrossCheckForm) {
   }
   EXPECT_EQ(testing::read_text(file),
             "\"time\",\"x\",\"der(x)\",\"n\",\"on\",\"say \"\"hi\"\"\"\n"
-            "0,0.10000000000000001,-2,7,1,\"plain\"\n"
-            "0.30000000000000004,0.33333333333333331,1e-300,-3,0,\"a \"\"quoted\"\", comma\"\n");
+            "0,0.1,-2,7,1,\"plain\"\n"
+            "0.30000000000000004,0.3333333333333333,1e-300,-3,0,\"a \"\"quoted\"\", comma\"\n");
 }
 
 TEST(CsvWriter, IgnoresTheLocale) {

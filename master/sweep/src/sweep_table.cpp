@@ -8,6 +8,7 @@
 #include <system_error>
 
 #include "dualcap/master/io/atomic_file.hpp"
+#include "dualcap/master/io/text_out.hpp"
 #include "text.hpp"
 
 namespace dualcap::sweep {
@@ -108,12 +109,14 @@ void write_sorted_table(const std::filesystem::path& file, const std::string& he
   std::stable_sort(rows.begin(), rows.end(), [](const SweepRow& a, const SweepRow& b) { return a.id < b.id; });
   // Atomic: a reader (and a signal) sees the old or the new table, never half of one.
   master::AtomicFile out(file);
-  out.write(header);
-  out.write("\n");
+  master::TextOut text(out);
+  text.put(header);
+  text.end_row();
   for (const SweepRow& row : rows) {
-    out.write(row.line);
-    out.write("\n");
+    text.put(row.line);
+    text.end_row();
   }
+  text.flush();
   out.commit();
 }
 

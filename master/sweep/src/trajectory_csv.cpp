@@ -2,7 +2,6 @@
 
 #include <array>
 #include <cerrno>
-#include <charconv>
 #include <cmath>
 #include <stdexcept>
 #include <system_error>
@@ -86,27 +85,33 @@ void require_finite(const TrajectoryRow& row) {
 }  // namespace
 
 TrajectoryCsv::TrajectoryCsv(const std::filesystem::path& file, double output_interval)
-    : file_(file), interval_(checked_interval(output_interval)) {
+    : file_(file), out_(file_), interval_(checked_interval(output_interval)) {
   bool first = true;
   for_each_column(TrajectoryRow{}, [&](const char* name, double) {
-    std::fprintf(file_.stream(), first ? "\"%s\"" : ",\"%s\"", name);
+    if (!first) out_.put(',');
     first = false;
+    out_.put_quoted(name);
   });
-  std::fputc('\n', file_.stream());
+  out_.end_row();
+}
+
+void TrajectoryCsv::keep_columns(std::vector<std::vector<double>>* columns) {
+  kept_ = columns;
+  if (kept_ != nullptr) kept_->assign(trajectory_columns().size(), {});
 }
 
 void TrajectoryCsv::write(const TrajectoryRow& row) {
-  std::FILE* out = file_.stream();
   bool first = true;
   for_each_column(row, [&](const char*, double value) {
-    std::array<char, 33> buffer{};
-    char* begin = buffer.data();
-    if (!first) *begin++ = ',';
+    if (!first) out_.put(',');
     first = false;
-    const auto r = std::to_chars(begin, buffer.data() + buffer.size(), value, std::chars_format::general, 17);
-    std::fwrite(buffer.data(), 1, static_cast<std::size_t>(r.ptr - buffer.data()), out);
+    out_.put_number(value);
   });
-  std::fputc('\n', out);
+  out_.end_row();
+  if (kept_ != nullptr) {
+    std::size_t c = 0;
+    for_each_column(row, [&](const char*, double value) { (*kept_)[c++].push_back(value); });
+  }
   ++rows_;
 }
 
@@ -127,6 +132,7 @@ void TrajectoryCsv::finish() {
   if (file_.committed()) return;
   if (!last_written_) write(last_);
   last_written_ = true;
+  out_.flush();
   file_.close();
 }
 

@@ -1,17 +1,19 @@
-// Text helpers of the master's tests: numbers as printf writes them, fixtures edited in place.
+// Text helpers of the master's tests: numbers as the CSV writes them, fixtures edited in place.
 #pragma once
 
+#include <charconv>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
 
 namespace dualcap::master::testing {
 
-// What printf("%.17g") writes: the reference for the CSV writer's and the CLI's numbers.
-inline std::string printf_17g(double value) {
+// The shortest text that reads back as `value` (std::to_chars without a precision): the
+// reference for the CSV writer's and the CLI's numbers.
+inline std::string shortest_text(double value) {
   char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.17g", value);
-  return buffer;
+  const auto end = std::to_chars(buffer, buffer + sizeof buffer, value).ptr;
+  return std::string(buffer, end);
 }
 
 // `text` with the first `from` replaced by `to`; std::logic_error when the fixture has no `from`.

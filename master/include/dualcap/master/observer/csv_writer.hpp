@@ -1,12 +1,14 @@
 // Results as CSV in the form of the FMI cross-check: a header with "time" and the channel names
-// quoted exactly as in the model description, then one row per output point; numbers as C's
-// %.17g (locale-independent, round-trip exact), booleans 0/1, strings quoted ("" for ").
+// quoted exactly as in the model description, then one row per output point; numbers as the
+// shortest text that reads back as the same double (locale-independent, bit for bit),
+// booleans 0/1, strings quoted ("" for ").
 //
 // A file is written through AtomicFile: it replaces an existing file only once the run has
 // started (on_start) and completed (on_end). A failed run leaves the file as it was and keeps
 // its rows up to the failure in failed_run_name(file) ("out.failed.csv"); a run refused before
-// it starts, or ended by a signal, leaves the file as it was and writes nothing. Every row is
-// checked as it is written, so a closed standard output ends the run at once.
+// it starts, or ended by a signal, leaves the file as it was and writes nothing. The rows go
+// out through TextOut in large blocks, each checked; to a pipe or terminal every row is written
+// and checked as it is made, so a closed standard output ends the run at once.
 #pragma once
 
 #include <cstdio>
@@ -14,10 +16,9 @@
 #include <memory>
 #include <span>
 #include <string>
-#include <string_view>
-#include <vector>
 
 #include "dualcap/master/io/atomic_file.hpp"
+#include "dualcap/master/io/text_out.hpp"
 #include "dualcap/master/observer/observer.hpp"
 
 namespace dualcap::master {
@@ -38,22 +39,11 @@ class CsvWriter final : public Observer {
   [[nodiscard]] const std::filesystem::path& failed_rows() const noexcept { return failed_rows_; }
 
  private:
-  void put(std::string_view text);
-  void check_written();
-  void put_number(double value);
-  void put_quoted(std::string_view text);
-
   std::unique_ptr<AtomicFile> owned_;
+  TextOut out_;
   std::filesystem::path failed_rows_;
   bool started_ = false;
-  std::FILE* out_ = nullptr;
-  std::string label_;
   std::size_t channel_count_ = 0;
 };
-
-// %.17g of `value` into `buffer` (at least 32 chars), without locale; returns the length.
-std::size_t format_number(double value, std::span<char, 32> buffer) noexcept;
-// The same as a string, for tests and messages.
-[[nodiscard]] std::string format_number(double value);
 
 }  // namespace dualcap::master

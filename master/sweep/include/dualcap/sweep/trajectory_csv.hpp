@@ -1,6 +1,6 @@
 // trajectory.csv of a case, in the form of the FMI cross-check (and master::CsvWriter): a header
 // with "time" first and the quoted channel names, then one row per output point, numbers as
-// %.17g. Columns: the base, joint angles and target (positions and rates), the drawing points
+// the shortest round-trip text (bit for bit). Columns: the base, joint angles and target (positions and rates), the drawing points
 // (shoulder, elbow, wrist, tip-sphere centre of each arm; base corners), contact flags, normal
 // forces, target-base distance, sequence phase and impact counts.
 //
@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "dualcap/master/io/atomic_file.hpp"
+#include "dualcap/master/io/text_out.hpp"
 #include "dualcap/sweep/run_engine.hpp"
 
 namespace dualcap::sweep {
@@ -39,11 +40,16 @@ class TrajectoryCsv final : public RunObserver {
   // finish(), then the rows in trajectory.failed.csv, the earlier trajectory.csv left as it was.
   std::filesystem::path commit_failed_run();
   [[nodiscard]] long rows_written() const noexcept { return rows_; }
+  // Also keeps every row written, one vector per column (trajectory_columns() order), in
+  // `columns` (for trajectory.mat); nullptr: none. Keeping allocates as the rows come.
+  void keep_columns(std::vector<std::vector<double>>* columns);
 
  private:
   void write(const TrajectoryRow& row);
 
   master::AtomicFile file_;
+  master::TextOut out_;
+  std::vector<std::vector<double>>* kept_ = nullptr;
   double interval_ = 0.0;
   double next_time_ = 0.0;
   long rows_ = 0;
