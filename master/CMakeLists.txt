@@ -23,12 +23,14 @@ add_library(dualcap_master STATIC
   io/signal_cleanup.cpp
   io/atomic_file.cpp
   io/text_out.cpp
+  io/mat_file.cpp
   model/model_description.cpp
   model/parse_model_description.cpp
   model/value_text.cpp
   input/input_table.cpp
   input/start_values.cpp
   observer/csv_writer.cpp
+  observer/mat_writer.cpp
   observer/recorder.cpp
   algorithm/communication_grid.cpp
   algorithm/step_checks.cpp
@@ -45,7 +47,7 @@ add_library(dualcap_master STATIC
 )
 add_library(dualcap::master ALIAS dualcap_master)
 target_include_directories(dualcap_master PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(dualcap_master PRIVATE libzip::zip tinyxml2::tinyxml2 ${CMAKE_DL_LIBS})
+target_link_libraries(dualcap_master PRIVATE libzip::zip tinyxml2::tinyxml2 PkgConfig::MATIO ${CMAKE_DL_LIBS})
 
 # A subcommand is a file cli/<name>_command.cpp plus one row in cli/command_table.cpp.
 file(GLOB dualcap_cli_commands CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_command.cpp)

@@ -1,6 +1,7 @@
 #include "simulate_system.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -12,6 +13,7 @@
 #include "dualcap/master/io/atomic_file.hpp"
 #include "dualcap/master/model/value_text.hpp"
 #include "dualcap/master/observer/csv_writer.hpp"
+#include "dualcap/master/observer/mat_writer.hpp"
 #include "dualcap/master/ssp/parse_system_structure.hpp"
 #include "dualcap/master/ssp/system_package.hpp"
 #include "dualcap/master/system/system.hpp"
@@ -76,15 +78,34 @@ void refuse_output_over_inputs(const Arguments& args, const std::string& file) {
                              "--output");
 }
 
+namespace {
+
+// --output FILE.mat (any case of the extension) writes MATLAB's format, anything else CSV.
+bool mat_output(const std::string& file) {
+  std::string extension = std::filesystem::path(file).extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return extension == ".mat";
+}
+
+}  // namespace
+
 void run_writing_results(Simulation& simulation, const RunSettings& settings, const Arguments& args) {
   const auto output = args.value("--output");
-  CsvWriter writer = output ? CsvWriter(std::filesystem::path(*output)) : CsvWriter(stdout);
-  Observer* observers[] = {&writer};
+  std::optional<CsvWriter> csv;
+  std::optional<MatWriter> mat;
+  Observer* writer = nullptr;
+  if (output && mat_output(*output)) {
+    writer = &mat.emplace(std::filesystem::path(*output));
+  } else {
+    writer = output ? &csv.emplace(std::filesystem::path(*output)) : &csv.emplace(stdout);
+  }
+  Observer* observers[] = {writer};
   try {
     run(simulation, settings, observers);
   } catch (const std::exception& e) {
-    if (writer.failed_rows().empty()) throw;
-    throw std::runtime_error(std::string(e.what()) + "; the rows up to the failure are in " + writer.failed_rows().string() +
+    const std::filesystem::path& rows = mat ? mat->failed_rows() : csv->failed_rows();
+    if (rows.empty()) throw;
+    throw std::runtime_error(std::string(e.what()) + "; the rows up to the failure are in " + rows.string() +
                              ", and " + *output + " is left as it was");
   }
 }

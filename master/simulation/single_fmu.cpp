@@ -47,7 +47,7 @@ SingleFmuSimulation::SingleFmuSimulation(std::shared_ptr<const Fmu> fmu, SingleF
   std::size_t next_string = 0;
   for (const std::size_t index : recorded) {
     const auto& v = model.variables[index];
-    Channel channel{v.name, v.type, v.unit, 0};
+    Channel channel{v.name, v.type, v.unit, 0, v.description};
     if (v.type == VariableType::String) {
       channel.slot = next_string++;
       strings_.add(v.value_reference, channel.slot);

@@ -2,6 +2,7 @@
 # the pluggable run engines, sweep.csv, and the calls of the figure scripts in ../figures/.
 add_library(dualcap_sweep STATIC
   src/text.cpp
+  src/result_mat.cpp
   src/run_spec.cpp
   src/parameter_table.cpp
   src/grid.cpp

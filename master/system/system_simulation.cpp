@@ -227,6 +227,9 @@ void SystemSimulation::resolve_channels(std::span<const Port> recorded) {
     const auto type = system_->type_of(port);
     Channel channel{system_->name_of(port), type, system_->unit_of(port), 0};
     channel.slot = type == VariableType::String ? next_string++ : next_number++;
+    if (port.component != Port::kSystem) {
+      channel.description = system_->components()[port.component].model().variables[port.index].description;
+    }
     const Slot from = find_slot(source_of(port));
     auto& copies = sample_copies_[static_cast<std::size_t>(from.table)];
     if (!copies.empty() && copies.back().from + copies.back().count == from.index &&

@@ -58,6 +58,7 @@ dualcap_add_test(master_tests
     test_cli.cpp
     test_communication_grid.cpp
     test_csv_writer.cpp
+    test_mat_file.cpp
     test_fmu_api.cpp
     test_input_table.cpp
     test_load_refusals.cpp

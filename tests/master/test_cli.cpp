@@ -16,6 +16,7 @@
 #include <thread>
 #include <vector>
 
+#include "../support/mat_check.hpp"
 #include "support/paths.hpp"
 #include "support/run_process.hpp"
 #include "support/scratch_dir.hpp"
@@ -254,6 +255,19 @@ TEST_F(Cli, CtrlCDuringARunRemovesTheTemporaryDirectory) {
     EXPECT_EQ(entry.path().filename().string().find(".long.csv.part"), std::string::npos) << entry.path();
   }
   // TearDown checks that TMPDIR is empty.
+}
+
+
+TEST_F(Cli, SimulateWritesAMatFileWithTheCsvsColumns) {
+  if (!dualcap::testing::python_has_scipy()) GTEST_SKIP() << "/usr/bin/python3 has no scipy (python3-scipy)";
+  const auto csv = work("out.csv");
+  const auto mat = work("out.mat");
+  for (const auto& out : {csv, mat}) {
+    const auto result = dualcap({"simulate", fmu("dahlquist.fmu"), "--set", "k=2", "--stop", "1", "--step", "0.1",
+                                 "--output", out.string()});
+    ASSERT_EQ(result.exit_code, 0) << result.err;
+  }
+  EXPECT_EQ(dualcap::testing::run_python(dualcap::testing::kCompareMatWithCsv, {mat, csv}), "same 11 x 2\n");
 }
 
 }  // namespace

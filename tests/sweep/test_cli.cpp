@@ -2,10 +2,13 @@
 // write, their figures (through /usr/bin/python3 and matplotlib), their refusals.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <string>
 #include <vector>
 
 #include "dualcap/scenario/direct_run.hpp"
+#include "../support/mat_check.hpp"
 #include "support.hpp"
 
 using namespace dualcap;
@@ -273,4 +276,37 @@ TEST(SweepCommand, PerCellDrawsGiveProbabilityMaps) {
   EXPECT_EQ(run_dualcap({"sweep", "--per-cell", "4", "--monte-carlo", "3", "--dist", "start.dist", "--out", "q"}, dir.path())
                 .exit_code,
             2);
+}
+
+TEST(CaseCommand, WritesTrajectoryMatWithTheCsvsColumnsAndTheSummary) {
+  if (!dualcap::testing::python_has_scipy()) GTEST_SKIP() << "/usr/bin/python3 has no scipy (python3-scipy)";
+  ScratchDir dir("case-mat");
+  const auto r = run_dualcap({"case", "2", "--set", "run.end_time=0.2", "--out", "c", "--no-figures"}, dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = support::lines_of(support::read_text(dir / "c/trajectory.csv"));
+  const std::string shape = "same " + std::to_string(rows.size() - 1) + " x 57\n";
+  EXPECT_EQ(dualcap::testing::run_python(dualcap::testing::kCompareMatWithCsv, {dir / "c/trajectory.mat", dir / "c/trajectory.csv"}),
+            shape);
+  const std::string summary = support::read_text(dir / "c/summary.json");
+  const auto fields = dualcap::testing::run_python(R"(
+import sys, scipy.io
+s = scipy.io.loadmat(sys.argv[1])['summary'][0, 0]
+print(str(s['outcome'][0]), repr(float(s['end_time'][0, 0])), int(s['impacts1'][0, 0]))
+)", {dir / "c/trajectory.mat"});
+  EXPECT_EQ(fields.substr(0, fields.find(' ')), json_field(summary, "outcome").substr(1, json_field(summary, "outcome").size() - 2))
+      << fields;
+}
+
+TEST(SweepCommand, WritesSweepMatWithTheTablesColumns) {
+  if (!dualcap::testing::python_has_scipy()) GTEST_SKIP() << "/usr/bin/python3 has no scipy (python3-scipy)";
+  ScratchDir dir("sweep-mat");
+  support::write_text(dir / "small.grid", support::kSmallGrid);
+  const auto r = run_dualcap({"sweep", "--grid", "small.grid", "--set", "run.end_time=0.3", "--set", "controller.capture.rule=0",
+                              "--set", "plant.init.target.dx=0", "--out", "s", "--progress", "none", "--no-figures"},
+                             dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto header = support::lines_of(support::read_text(dir / "s/sweep.csv"))[0];
+  const auto columns = std::count(header.begin(), header.end(), ',') + 1;
+  EXPECT_EQ(dualcap::testing::run_python(dualcap::testing::kCompareMatWithCsv, {dir / "s/sweep.mat", dir / "s/sweep.csv"}),
+            "same 8 x " + std::to_string(columns) + "\n");
 }

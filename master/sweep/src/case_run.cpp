@@ -7,6 +7,7 @@
 #include "dualcap/master/algorithm/step_checks.hpp"
 #include "dualcap/master/io/atomic_file.hpp"
 #include "dualcap/sweep/parameter_table.hpp"
+#include "dualcap/sweep/result_mat.hpp"
 #include "dualcap/sweep/trajectory_csv.hpp"
 #include "dualcap/scenario/run_summary.hpp"
 #include "text.hpp"
@@ -60,16 +61,22 @@ CaseReport run_case(const CaseSettings& s) {
   report.trajectory = s.out_dir / kCaseFiles[0];
   report.summary_json = s.out_dir / kCaseFiles[1];
   report.case_json = s.out_dir / kCaseFiles[2];
+  report.trajectory_mat = s.out_dir / kCaseFiles[3];
 
   // The folder changes as one unit: the files of this run replace those of the last one only
   // once all of them are written; until then (a refusal, a failure, a signal) it is left as it
   // was. A run that fails along the way keeps its trajectory up to the failure beside them.
   TrajectoryCsv trajectory(report.trajectory, s.output_interval);
+  std::vector<std::vector<double>> columns;  // the rows of trajectory.csv again, for trajectory.mat
+  trajectory.keep_columns(&columns);
   try {
     report.summary = engine->run(s.spec, &trajectory);
   } catch (const std::exception& e) {
     if (trajectory.rows_written() == 0) throw;  // refused before its first point: nothing to keep
     const auto rows = trajectory.commit_failed_run();
+    master::MatFile mat(report.trajectory_mat);
+    write_trajectory_mat(mat, std::move(columns), nullptr);
+    (void)mat.commit_failed_run();
     write_file_atomically(master::failed_run_name(report.case_json), case_manifest(s));
     throw std::runtime_error(std::string(e.what()) + "; the trajectory up to the failure is in " + rows.string() +
                              ", and the earlier results in " + s.out_dir.string() + " are left as they were");
@@ -79,11 +86,15 @@ CaseReport run_case(const CaseSettings& s) {
   master::AtomicFile summary_file(report.summary_json);
   summary_file.write(scenario::to_json(report.summary));
   trajectory.finish();
+  master::MatFile mat(report.trajectory_mat);
+  write_trajectory_mat(mat, std::move(columns), &report.summary);
   case_file.close();
   summary_file.close();
+  mat.close();
   trajectory.commit();
   case_file.commit();
   summary_file.commit();
+  mat.commit();
   remove_earlier_run_files(s.out_dir);
   report.trajectory_rows = trajectory.rows_written();
   return report;

@@ -18,6 +18,7 @@
 #include <utility>
 
 #include "dualcap/master/io/atomic_file.hpp"
+#include "dualcap/sweep/result_mat.hpp"
 #include "dualcap/sweep/row_check.hpp"
 #include "dualcap/sweep/sweep_table.hpp"
 #include "dualcap/scenario/run_summary.hpp"
@@ -411,6 +412,8 @@ SweepReport run_sweep(const SweepSettings& s) {
 
   SweepTable table = read_sweep_table(files.table);
   report.complete = table.rows.size() == report.shard_runs;
+  // sweep.mat beside sweep.csv, from the same rows (the table is read back whole here anyway).
+  write_sweep_mat(files.table.parent_path() / "sweep.mat", files.header, table.rows);
   write_sorted_table(files.table, files.header, std::move(table.rows));
   report.wall_seconds = seconds_since(start);
   return report;

@@ -232,13 +232,28 @@ TEST_F(Outputs, AFailedRunLeavesTheEarlierResultAndKeepsItsRowsBeside) {
   EXPECT_TRUE(leftovers(work_.path()).empty());
 }
 
+// The same for a MATLAB result: the earlier .mat stays, the failed run's rows go to .failed.mat.
+TEST_F(Outputs, AFailedRunLeavesTheEarlierMatFileAndKeepsItsRowsBeside) {
+  write_text(work_.path() / "keep.mat", "a good earlier result\n");
+  const Result r = dualcap({"simulate", DUALCAP_CAPTURE_SSP, "--stop", "0.1", "--set", "plant.init.target.omega=1e308", "--output",
+                            "keep.mat"});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_EQ(read_text(work_.path() / "keep.mat"), "a good earlier result\n");
+  EXPECT_TRUE(read_text(work_.path() / "keep.failed.mat").starts_with("MATLAB 5.0 MAT-file"));
+  EXPECT_NE(r.err.find("the rows up to the failure are in keep.failed.mat, and keep.mat is left as it was"), std::string::npos)
+      << r.err;
+  EXPECT_TRUE(leftovers(work_.path()).empty());
+}
+
 // A case folder is one unit: a case whose integrator gives up at t = 8.9 s leaves the earlier
 // run's files (and figures) as they were, with its trajectory beside them; the next good run
 // replaces the files and removes what belonged to earlier runs.
 TEST_F(Outputs, ACaseFolderChangesAsOneUnit) {
   const auto dir = work_.path() / "c3";
   std::filesystem::create_directories(dir);
-  for (const char* name : {"trajectory.csv", "summary.json", "case.json", "snapshots.png"}) write_text(dir / name, "earlier\n");
+  for (const char* name : {"trajectory.csv", "trajectory.mat", "summary.json", "case.json", "snapshots.png"}) {
+    write_text(dir / name, "earlier\n");
+  }
   const Snapshot before = snapshot(dir);
   const Result failed = dualcap({"case", "3", "--out", "c3", "--no-figures", "--set", "plant.solver.max_steps=20"});
   EXPECT_EQ(failed.exit_code, 1) << failed.err;
@@ -247,14 +262,16 @@ TEST_F(Outputs, ACaseFolderChangesAsOneUnit) {
             std::string::npos)
       << failed.err;
   Snapshot after = snapshot(dir);
-  EXPECT_TRUE(after.erase("trajectory.failed.csv") == 1 && after.erase("case.failed.json") == 1) << differences(before, after);
+  EXPECT_TRUE(after.erase("trajectory.failed.csv") == 1 && after.erase("trajectory.failed.mat") == 1 &&
+              after.erase("case.failed.json") == 1)
+      << differences(before, after);
   EXPECT_TRUE(before == after) << differences(before, after);
 
   const Result good = dualcap({"case", "3", "--out", "c3", "--no-figures", "--set", "run.end_time=0.5"});
   ASSERT_EQ(good.exit_code, 0) << good.err;
   std::set<std::string> names;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) names.insert(entry.path().filename().string());
-  EXPECT_EQ(names, (std::set<std::string>{"trajectory.csv", "summary.json", "case.json"}));
+  EXPECT_EQ(names, (std::set<std::string>{"trajectory.csv", "trajectory.mat", "summary.json", "case.json"}));
   EXPECT_NE(read_text(dir / "summary.json"), "earlier\n");
 }
 

@@ -40,6 +40,9 @@ class AtomicFile {
   [[nodiscard]] bool committed() const noexcept { return committed_; }
   // True when the target is written directly (not a regular file: a device, a FIFO).
   [[nodiscard]] bool direct() const noexcept { return temporary_.empty(); }
+  // Where the content goes until commit() (empty when direct()): for a library that writes to a
+  // path (libmatio), after close(); commit() then renames what it wrote.
+  [[nodiscard]] const std::filesystem::path& temporary() const noexcept { return temporary_; }
 
   // fwrite of all of `text`; std::runtime_error naming the target when the write fails.
   void write(std::string_view text);

@@ -19,6 +19,7 @@ struct Channel {
   model::VariableType type = model::VariableType::Real;
   std::string unit;
   std::size_t slot = 0;
+  std::string description{};  // the variable's, for result files that keep it (.mat)
 
   [[nodiscard]] bool is_string() const noexcept { return type == model::VariableType::String; }
 };

@@ -1,6 +1,7 @@
 // One case (a paper case with --set changes) with everything its figures need: OUT/trajectory.csv
-// (TrajectoryCsv), OUT/summary.json (scenario::to_json) and OUT/case.json (the case, the
-// paper's statement, the engine and the value of every parameter of the table).
+// (TrajectoryCsv), OUT/summary.json (scenario::to_json), OUT/case.json (the case, the paper's
+// statement, the engine and the value of every parameter of the table) and OUT/trajectory.mat
+// (the trajectory and the summary for MATLAB: result_mat.hpp).
 #pragma once
 
 #include <filesystem>
@@ -25,18 +26,19 @@ struct CaseSettings {
 struct CaseReport {
   scenario::RunSummary summary;
   long trajectory_rows = 0;
-  std::filesystem::path trajectory, summary_json, case_json;
+  std::filesystem::path trajectory, summary_json, case_json, trajectory_mat;
 };
 
 // The files a case writes into its folder, and the figures drawn from them (case_figures.py).
-inline constexpr const char* kCaseFiles[] = {"trajectory.csv", "summary.json", "case.json"};
+inline constexpr const char* kCaseFiles[] = {"trajectory.csv", "summary.json", "case.json", "trajectory.mat"};
 inline constexpr const char* kCaseFigureFiles[] = {"snapshots.png", "angular_velocity.png", "animation.gif"};
 
 // Writes the folder as one unit: all of kCaseFiles of this run replace those of an earlier run
 // (whose figures, and whose failed run's files, are removed), or none of them do. Throws what
 // the engine throws: std::invalid_argument for a bad spec (nothing written); for a run that
 // fails along the way, std::runtime_error saying where its trajectory up to the failure is
-// (trajectory.failed.csv, case.failed.json) while the earlier results stay as they were.
+// (trajectory.failed.csv, trajectory.failed.mat, case.failed.json) while the earlier results
+// stay as they were.
 [[nodiscard]] CaseReport run_case(const CaseSettings& settings);
 
 [[nodiscard]] std::string case_manifest(const CaseSettings& settings);
