@@ -29,7 +29,7 @@ constexpr std::array kSimulateFlags{
     Flag{"--output-interval", "H", Arity::One, "time between result rows, a multiple of the step (default: every step)"},
     Flag{"--set", "NAME=VALUE", Arity::Repeated, "start value of a parameter or input, applied before initialization"},
     Flag{"--input", "FILE.csv", Arity::One, "input table: first column time, one column per input (Reals linear, others held)"},
-    Flag{"--output", "FILE.csv", Arity::One, "results file (default: standard output)"},
+    Flag{"--output", "FILE.csv", Arity::One, "results file, FILE.mat for MATLAB (default: CSV to standard output)"},
     Flag{"--variables", "NAME", Arity::List, "variables to record (default: all outputs; a system's: its output connectors, else every component output)"},
     Flag{"--force", "", Arity::Switch, "run even when the step gives more than 1e7 communication steps"},
     Flag{"--tolerance", "TOL", Arity::One,
