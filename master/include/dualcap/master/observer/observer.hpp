@@ -19,7 +19,9 @@ struct Channel {
   model::VariableType type = model::VariableType::Real;
   std::string unit;
   std::size_t slot = 0;
-  std::string description{};  // the variable's, for result files that keep it (.mat)
+  // The variable's, for result files that keep it (.mat). The initializer lets brace
+  // initializations that end at `slot` leave it empty without a missing-initializer warning.
+  std::string description{};
 
   [[nodiscard]] bool is_string() const noexcept { return type == model::VariableType::String; }
 };
