@@ -16,6 +16,7 @@
 #include <thread>
 #include <vector>
 
+#include "../support/mat_check.hpp"
 #include "support/paths.hpp"
 #include "support/run_process.hpp"
 #include "support/scratch_dir.hpp"
@@ -55,7 +56,7 @@ std::vector<std::string> cells(const std::string& line) {
   return result;
 }
 
-using testing::printf_17g;
+using testing::shortest_text;
 
 TEST_F(Cli, WithoutACommandPrintsUsageAndExits2) {
   const auto none = dualcap({});
@@ -119,9 +120,9 @@ TEST_F(Cli, SimulateWritesTheCrossCheckCsv) {
     const auto c = cells(rows[n]);
     ASSERT_EQ(c.size(), 2u) << rows[n];
     const double t = n == rows.size() - 1 ? 1.0 : static_cast<double>(n - 1) * 0.1;
-    EXPECT_EQ(c[0], printf_17g(t));
+    EXPECT_EQ(c[0], shortest_text(t));
     const double x = std::strtod(c[1].c_str(), nullptr);
-    EXPECT_EQ(c[1], printf_17g(x)) << "not %.17g";
+    EXPECT_EQ(c[1], shortest_text(x)) << "not the shortest round-trip text";
     // The FMU's RK4 at z = -k h = -0.2 multiplies x by R(z) = 1 + z + z^2/2 + z^3/6 + z^4/24 per step.
     const double z = -0.2;
     const double amplification = 1 + z + z * z / 2 + z * z * z / 6 + z * z * z * z / 24;
@@ -254,6 +255,19 @@ TEST_F(Cli, CtrlCDuringARunRemovesTheTemporaryDirectory) {
     EXPECT_EQ(entry.path().filename().string().find(".long.csv.part"), std::string::npos) << entry.path();
   }
   // TearDown checks that TMPDIR is empty.
+}
+
+
+TEST_F(Cli, SimulateWritesAMatFileWithTheCsvsColumns) {
+  if (!dualcap::testing::python_has_scipy()) GTEST_SKIP() << "/usr/bin/python3 has no scipy (python3-scipy)";
+  const auto csv = work("out.csv");
+  const auto mat = work("out.mat");
+  for (const auto& out : {csv, mat}) {
+    const auto result = dualcap({"simulate", fmu("dahlquist.fmu"), "--set", "k=2", "--stop", "1", "--step", "0.1",
+                                 "--output", out.string()});
+    ASSERT_EQ(result.exit_code, 0) << result.err;
+  }
+  EXPECT_EQ(dualcap::testing::run_python(dualcap::testing::kCompareMatWithCsv, {mat, csv}), "same 11 x 2\n");
 }
 
 }  // namespace
