@@ -110,9 +110,8 @@ std::array<bool, 2> CaptureController::held_arms(const SequenceState& seq) const
       return {true, true};
     case Phase::tracking:  // Sec. 4.1: "the other arm stops its operation"
       return {seq.tracking_arm != 0, seq.tracking_arm != 1};
-    case Phase::captured:  // the earlier reading holds both hands still once captured
-      if (params_.grasp.rule == CaptureRule::simultaneous_touch) return {true, true};
-      return {false, false};
+    case Phase::captured:  // Sec. 4.2 (5): the grasp is kept, both arms held where it closed
+      return {true, true};
     case Phase::approach:
     case Phase::grasp:
       return {false, false};
@@ -161,14 +160,17 @@ const ControllerOutputs& CaptureController::step(const ControllerInputs& in, con
       break;
     }
     case Phase::grasp:     // both hands touch: close in on the target (docs/MODEL.md §5.4)
-    case Phase::captured:  // Sec. 4.2 (5): the grasp is kept
+    case Phase::captured:  // Sec. 4.2 (5): the grasp is kept: the hands move with their frame
       if (params_.grasp.rule == CaptureRule::simultaneous_touch) break;  // the earlier reading: hold
       for (std::size_t k = 0; k < 2; ++k) {
-        const Vec2 inwards = in.target.position - tips[k];
-        const double distance = inwards.norm();
         v_d[k] = params_.grasp.frame == GraspFrame::robot
                      ? Vec2(base.velocity + cross(base.angular_velocity, Vec2(tips[k] - base.position)))
                      : in.target.velocity;
+        // Closing in only until the grasp holds: a squeeze kept up after it would press the tips
+        // on into the target without bound, until it slips out between them.
+        if (seq.phase == Phase::captured) continue;
+        const Vec2 inwards = in.target.position - tips[k];
+        const double distance = inwards.norm();
         if (distance > 0.0) v_d[k] += (params_.grasp.squeeze_speed / distance) * inwards;
       }
       break;

@@ -3,6 +3,7 @@
 // target on the robot, and a law that is mirror-symmetric between the arms.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <vector>
@@ -223,6 +224,35 @@ TEST(Grasp, MovingWithTheTargetEscortsItAway) {
   // target's motion on the robot, and the grasp does not hold.
   const GraspTrace t = grasp_from_a_double_touch(controller::GraspFrame::target);
   EXPECT_NE(t.summary.verdict.outcome, scenario::Outcome::capture);
+}
+
+// Sec. 4.2 (5): once the grasp holds, it is kept. Case 3 run on to 20 s: both hands stay on the
+// target, the arms stay still on the robot, and the grip neither grows nor opens (a squeeze kept
+// up after the capture pressed the tips on until the target slipped out at 14.6 s and arm 1
+// whipped at 13 rad/s).
+TEST(Grasp, OnceItHoldsTheGraspIsKept) {
+  direct::Scenario s = direct::Scenario::paper(65.0, 7.0, 0.25);
+  scenario::RunOptions options;
+  options.rules.end_time = 20.0;
+  options.stop_when_decided = false;
+  double captured_at = -1.0, fastest_joint = 0.0, weakest = 1e9, strongest = 0.0;
+  bool both_touch = true;
+  const scenario::RunSummary summary = scenario::run_direct(s, options, [&](const scenario::CapturePoint& p) {
+    if (p.phase != controller::Phase::captured) return;
+    if (captured_at < 0.0) captured_at = p.signals.outcome.time;
+    if (p.signals.outcome.time < captured_at + 0.5) return;  // the grip settles
+    both_touch = both_touch && p.signals.outcome.in_contact[0] && p.signals.outcome.in_contact[1];
+    fastest_joint = std::max(fastest_joint, p.state.qdot.segment<plant::kArmDof>(3).cwiseAbs().maxCoeff());
+    weakest = std::min({weakest, p.signals.normal_force[0], p.signals.normal_force[1]});
+    strongest = std::max({strongest, p.signals.normal_force[0], p.signals.normal_force[1]});
+  });
+  ASSERT_EQ(summary.verdict.outcome, scenario::Outcome::capture) << summary.verdict.reason;
+  ASSERT_GT(captured_at, 0.0);
+  ASSERT_LT(captured_at, 15.0);
+  EXPECT_TRUE(both_touch) << "a hand let go of the captured target";
+  EXPECT_LT(fastest_joint, 0.1) << "rad/s";
+  EXPECT_GT(weakest, 0.1) << "N";
+  EXPECT_LT(strongest, 1.0) << "N";
 }
 
 TEST(MirrorSymmetry, SpinningTheTargetTheOtherWayMirrorsEveryRun) {
