@@ -1,5 +1,6 @@
 // dualcap: the master's command line. Finds the subcommand in the table and turns every error
 // into one message on stderr: exit 2 for usage errors and bad values, 1 for failed runs.
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <exception>
@@ -19,10 +20,14 @@ namespace {
 
 std::string general_usage() {
   std::string text = "usage: dualcap COMMAND [options]\n\ncommands:\n";
+  std::size_t width = 0;  // the longest listed name, so that every summary starts in one column
+  for (const auto& command : dualcap::cli::subcommands()) {
+    if (command.listed) width = std::max(width, command.name.size());
+  }
   for (const auto& command : dualcap::cli::subcommands()) {
     if (!command.listed) continue;
     std::string name(command.name);
-    text += "  " + name + std::string(name.size() < 10 ? 10 - name.size() : 1, ' ') + std::string(command.summary) + "\n";
+    text += "  " + name + std::string(width + 2 - name.size(), ' ') + std::string(command.summary) + "\n";
   }
   text += "\nrun 'dualcap COMMAND --help' for the options of a command\n";
   return text;

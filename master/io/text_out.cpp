@@ -38,7 +38,7 @@ std::string format_number(double value) {
 TextOut::TextOut(AtomicFile& file) : TextOut(file.stream(), file.target().string()) {}
 
 TextOut::TextOut(std::FILE* stream, std::string label)
-    : out_(stream), label_(std::move(label)), buffer_(new char[kBlock]), each_row_(!regular_file(stream)) {}
+    : out_(stream), label_(std::move(label)), buffer_(std::make_unique_for_overwrite<char[]>(kBlock)), each_row_(!regular_file(stream)) {}
 
 void TextOut::put_quoted(std::string_view text) {
   put('"');
