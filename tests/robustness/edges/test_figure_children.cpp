@@ -100,9 +100,11 @@ TEST_F(FigureChildren, SigtermToCaseEndsItsFigureScript) {
 
 TEST_F(FigureChildren, SigtermToReproduceEndsItsFigureScriptsAndSaysHowToContinue) {
   use_slow_scripts();
-  write_grid("small.grid", "1, 5");
-  const int pid = start({"reproduce", "--variants", "baseline", "--grid", "small.grid", "--no-cases", "--no-probability-maps",
-                         "--out", "repro", "--progress", "none"},
+  // Two runs in-process: the figures begin within seconds also under the sanitizers.
+  write_text(work_.path() / "two.grid",
+             "controller.control.tracking_angle = 65, 80\ncontroller.control.speed_ratio = 5\nV_h = 0.25\n");
+  const int pid = start({"reproduce", "--variants", "baseline", "--grid", "two.grid", "--engine", "direct", "--no-cases",
+                         "--no-probability-maps", "--out", "repro", "--progress", "none"},
                         work_.path(), tmp_.path(), capture_.path());
   const Result r = end_while_drawing(pid, SIGTERM);
   EXPECT_EQ(r.exit_code, 128 + SIGTERM) << r.err;
