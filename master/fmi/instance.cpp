@@ -32,6 +32,11 @@ auto Instance::call(const char* name, Function function, Args... args) const {
   return function(args...);
 }
 
+template <typename Function, typename... Args>
+void Instance::checked_call(const char* name, Function function, Args... args) {
+  check(call(name, function, args...), name);
+}
+
 namespace {
 
 extern "C" void log_from_fmu(fmi2::fmi2ComponentEnvironment environment, fmi2::fmi2String,
@@ -145,18 +150,17 @@ void Instance::fail(fmi2::fmi2Status status, const char* function) {
 }
 
 void Instance::setup_experiment(double start, std::optional<double> stop, std::optional<double> tolerance) {
-  check(call("fmi2SetupExperiment", f_->setupExperiment, component_, tolerance ? fmi2::fmi2True : fmi2::fmi2False,
-             tolerance.value_or(0.0), start, stop ? fmi2::fmi2True : fmi2::fmi2False, stop.value_or(0.0)),
-        "fmi2SetupExperiment");
+  checked_call("fmi2SetupExperiment", f_->setupExperiment, component_, tolerance ? fmi2::fmi2True : fmi2::fmi2False,
+               tolerance.value_or(0.0), start, stop ? fmi2::fmi2True : fmi2::fmi2False, stop.value_or(0.0));
 }
 
 void Instance::enter_initialization_mode() {
-  check(call("fmi2EnterInitializationMode", f_->enterInitializationMode, component_), "fmi2EnterInitializationMode");
+  checked_call("fmi2EnterInitializationMode", f_->enterInitializationMode, component_);
   phase_ = Phase::Initialization;
 }
 
 void Instance::exit_initialization_mode() {
-  check(call("fmi2ExitInitializationMode", f_->exitInitializationMode, component_), "fmi2ExitInitializationMode");
+  checked_call("fmi2ExitInitializationMode", f_->exitInitializationMode, component_);
   phase_ = Phase::Stepping;
 }
 
@@ -189,59 +193,57 @@ void Instance::do_step(double current_communication_point, double step_size,
 }
 
 void Instance::terminate() {
-  check(call("fmi2Terminate", f_->terminate, component_), "fmi2Terminate");
+  checked_call("fmi2Terminate", f_->terminate, component_);
   phase_ = Phase::Terminated;
 }
 
 void Instance::reset() {
-  check(call("fmi2Reset", f_->reset, component_), "fmi2Reset");
+  checked_call("fmi2Reset", f_->reset, component_);
   phase_ = Phase::Instantiated;
 }
 
 void Instance::get_real(std::span<const ValueReference> vr, std::span<fmi2::fmi2Real> values) {
   check_sizes(vr, values, "fmi2GetReal");
-  check(call("fmi2GetReal", f_->getReal, component_, vr.data(), vr.size(), values.data()), "fmi2GetReal");
+  checked_call("fmi2GetReal", f_->getReal, component_, vr.data(), vr.size(), values.data());
 }
 void Instance::get_integer(std::span<const ValueReference> vr, std::span<fmi2::fmi2Integer> values) {
   check_sizes(vr, values, "fmi2GetInteger");
-  check(call("fmi2GetInteger", f_->getInteger, component_, vr.data(), vr.size(), values.data()), "fmi2GetInteger");
+  checked_call("fmi2GetInteger", f_->getInteger, component_, vr.data(), vr.size(), values.data());
 }
 void Instance::get_boolean(std::span<const ValueReference> vr, std::span<fmi2::fmi2Boolean> values) {
   check_sizes(vr, values, "fmi2GetBoolean");
-  check(call("fmi2GetBoolean", f_->getBoolean, component_, vr.data(), vr.size(), values.data()), "fmi2GetBoolean");
+  checked_call("fmi2GetBoolean", f_->getBoolean, component_, vr.data(), vr.size(), values.data());
 }
 void Instance::get_string(std::span<const ValueReference> vr, std::span<fmi2::fmi2String> values) {
   check_sizes(vr, values, "fmi2GetString");
-  check(call("fmi2GetString", f_->getString, component_, vr.data(), vr.size(), values.data()), "fmi2GetString");
+  checked_call("fmi2GetString", f_->getString, component_, vr.data(), vr.size(), values.data());
 }
 void Instance::set_real(std::span<const ValueReference> vr, std::span<const fmi2::fmi2Real> values) {
   check_sizes(vr, values, "fmi2SetReal");
-  check(call("fmi2SetReal", f_->setReal, component_, vr.data(), vr.size(), values.data()), "fmi2SetReal");
+  checked_call("fmi2SetReal", f_->setReal, component_, vr.data(), vr.size(), values.data());
 }
 void Instance::set_integer(std::span<const ValueReference> vr, std::span<const fmi2::fmi2Integer> values) {
   check_sizes(vr, values, "fmi2SetInteger");
-  check(call("fmi2SetInteger", f_->setInteger, component_, vr.data(), vr.size(), values.data()), "fmi2SetInteger");
+  checked_call("fmi2SetInteger", f_->setInteger, component_, vr.data(), vr.size(), values.data());
 }
 void Instance::set_boolean(std::span<const ValueReference> vr, std::span<const fmi2::fmi2Boolean> values) {
   check_sizes(vr, values, "fmi2SetBoolean");
-  check(call("fmi2SetBoolean", f_->setBoolean, component_, vr.data(), vr.size(), values.data()), "fmi2SetBoolean");
+  checked_call("fmi2SetBoolean", f_->setBoolean, component_, vr.data(), vr.size(), values.data());
 }
 void Instance::set_string(std::span<const ValueReference> vr, std::span<const fmi2::fmi2String> values) {
   check_sizes(vr, values, "fmi2SetString");
-  check(call("fmi2SetString", f_->setString, component_, vr.data(), vr.size(), values.data()), "fmi2SetString");
+  checked_call("fmi2SetString", f_->setString, component_, vr.data(), vr.size(), values.data());
 }
 
 double Instance::last_successful_time() {
   double time = 0.0;
-  check(call("fmi2GetRealStatus", f_->getRealStatus, component_, fmi2::fmi2LastSuccessfulTime, &time),
-        "fmi2GetRealStatus");
+  checked_call("fmi2GetRealStatus", f_->getRealStatus, component_, fmi2::fmi2LastSuccessfulTime, &time);
   return time;
 }
 
 bool Instance::terminated_by_fmu() {
   fmi2::fmi2Boolean terminated = fmi2::fmi2False;
-  check(call("fmi2GetBooleanStatus", f_->getBooleanStatus, component_, fmi2::fmi2Terminated, &terminated),
-        "fmi2GetBooleanStatus");
+  checked_call("fmi2GetBooleanStatus", f_->getBooleanStatus, component_, fmi2::fmi2Terminated, &terminated);
   return terminated != fmi2::fmi2False;
 }
 

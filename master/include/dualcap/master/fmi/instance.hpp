@@ -83,6 +83,9 @@ class Instance {
   // (call_in_progress.hpp), so that an FMU that exits or crashes inside it is named.
   template <typename Function, typename... Args>
   auto call(const char* name, Function function, Args... args) const;
+  // call(), then check() of its status under the same name.
+  template <typename Function, typename... Args>
+  void checked_call(const char* name, Function function, Args... args);
   [[nodiscard]] std::string describe_failure(fmi2::fmi2Status status, const std::string& call) const;
 
   std::shared_ptr<const Fmu> fmu_;
