@@ -3,6 +3,7 @@ add_library(dualcap_controller STATIC
   src/grasp.cpp
   src/capture_sequence.cpp
   src/controller_parameters.cpp
+  src/parameter_fields.cpp
   src/capture_controller.cpp
 )
 add_library(dualcap::controller ALIAS dualcap_controller)

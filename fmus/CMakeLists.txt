@@ -37,10 +37,10 @@ target_link_libraries(dualcap_fmu_pack PRIVATE libzip::zip)
 
 include(cmake/DualcapAddFmu.cmake)
 
-# ---- The three units; the robot's parameters are declared once for the plant and the controller
-add_library(dualcap_fmu_robot_parameters STATIC common/robot_parameters.cpp)
-target_include_directories(dualcap_fmu_robot_parameters PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
-target_link_libraries(dualcap_fmu_robot_parameters PUBLIC dualcap_fmu_framework dualcap::plant)
+# ---- The three units, their parameters declared from the physics libraries' tables (common/field_unit.hpp)
+add_library(dualcap_fmu_field_unit INTERFACE)
+target_include_directories(dualcap_fmu_field_unit INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/common)
+target_link_libraries(dualcap_fmu_field_unit INTERFACE dualcap_fmu_framework dualcap::planar)
 add_subdirectory(dual_arm_plant)
 add_subdirectory(impact_contact)
 add_subdirectory(capture_controller)

@@ -7,6 +7,7 @@ target_link_libraries(dualcap_planar INTERFACE Eigen3::Eigen)
 add_library(dualcap_plant STATIC
   src/parameters.cpp
   src/state.cpp
+  src/parameter_fields.cpp
   src/chain.cpp
   src/robot_model.cpp
   src/solver_log.cpp

@@ -1,19 +1,18 @@
 #include "capture_controller_unit.hpp"
 
-#include <numbers>
 #include <vector>
 
+#include "dualcap/controller/parameter_fields.hpp"
+#include "dualcap/plant/parameter_fields.hpp"
 #include "dualcap/plant/state.hpp"
 
 namespace dualcap::fmus {
 
-using fmu::Check;
 using fmu::ValueReference;
 using fmu::Variability;
 
 namespace {
 
-constexpr double kDegree = std::numbers::pi / 180.0;
 constexpr const char* kBodyAxes[] = {"x", "y", "theta", "vx", "vy", "omega"};
 constexpr const char* kBodyUnits[] = {"m", "m", "rad", "m/s", "m/s", "rad/s"};
 constexpr const char* kBodyWords[] = {"Position x", "Position y", "Angle", "Velocity x", "Velocity y",
@@ -27,91 +26,15 @@ const char* phase_name(int phase) {
 }  // namespace
 
 CaptureControllerUnit::CaptureControllerUnit()
-    : RobotUnit({.model_name = "CaptureController",
+    : FieldUnit({.model_name = "CaptureController",
                  .model_identifier = "CaptureController",
                  .description = "Repeated-impact capture controller: capture sequence, target-path "
                                 "tracking (Eqs. 10-22) and resolved motion rate control through the "
                                 "generalized Jacobian; sampled at the start of each step, torques held",
                  .default_experiment = {.start_time = 0.0, .stop_time = 30.0, .tolerance = 1e-8,
                                         .step_size = 1e-3}}) {
-  const controller::ControllerParameters d;
-  parameter("control.tracking_angle", tracking_angle_deg_, d.tracking.tracking_angle / kDegree, "deg",
-            "theta_h: direction of the tracking hand's path (Sec. 4.1, Sec. 6: 65 deg)")
-      .min(0).max(180).library_field("tracking.tracking_angle");
-  parameter("control.speed_ratio", speed_ratio_, d.tracking.speed_ratio, "",
-            "K_h: hand speed over target speed (Eq. 19)")
-      .check(Check::positive).library_field("tracking.speed_ratio");
-  parameter("control.contact_angle", contact_angle_deg_, d.tracking.contact_angle / kDegree, "deg",
-            "theta_p: contact point on the target surface (Eq. 11, Sec. 6: 0 deg)")
-      .library_field("tracking.contact_angle");
-  parameter("control.approach_speed", approach_speed_, d.approach_speed, "m/s",
-            "V_h: approach speed of both hands (Table 2); match the plant's init.approach_speed")
-      .check(Check::non_negative).library_field("approach_speed");
-  parameter("control.confluence_offset", confluence_offset_, d.tracking.confluence_offset, "m",
-            "Moves the aim point outward from x_p; r_s makes the hand arrive touching (docs/MODEL.md §4)")
-      .check(Check::non_negative).library_field("tracking.confluence_offset");
-  parameter("control.joint_rate_gain", joint_rate_gain_, d.joint_rate_gain, "N.m.s/rad",
-            "Joint-rate servo gain: tau = gain (phidot_d - phidot)")
-      .check(Check::positive).library_field("joint_rate_gain");
-  parameter("control.hold_stiffness", hold_stiffness_, d.hold_stiffness, "N.m/rad",
-            "Joint stiffness of a held arm about its reference, which keeps the hand still in the "
-            "inertial frame (0: the rate servo alone; stable for hold_stiffness * step / 2 < joint_rate_gain)")
-      .check(Check::non_negative).library_field("hold_stiffness");
-  parameter("control.hold_engage_speed", hold_engage_speed_, d.hold_engage_speed, "m/s",
-            "A held arm's stiffness engages once its hand is slower than this; until then the rate "
-            "servo stops it (0: at once)")
-      .check(Check::non_negative).library_field("hold_engage_speed");
-  parameter("control.max_joint_torque", max_joint_torque_, d.max_joint_torque, "N.m",
-            "Joint torque saturation")
-      .check(Check::positive).library_field("max_joint_torque");
-  parameter("control.singularity_damping", singularity_damping_, d.singularity_damping, "m",
-            "Damped least-squares lambda at manipulability 0")
-      .check(Check::non_negative).library_field("singularity_damping");
-  parameter("control.manipulability_threshold", manipulability_threshold_, d.manipulability_threshold,
-            "m2", "Effective manipulability below which the damping ramps in")
-      .check(Check::non_negative).library_field("manipulability_threshold");
-  parameter("control.rest_speed", rest_speed_, d.tracking.rest_speed, "m/s",
-            "Hand speed towards x_p when the target is at rest")
-      .check(Check::non_negative).library_field("tracking.rest_speed");
-  parameter("control.rest_at_approach_speed", rest_at_approach_speed_, d.rest_at_approach_speed,
-            "A target at rest is approached at V_h (control.approach_speed) instead of control.rest_speed")
-      .library_field("rest_at_approach_speed");
-  parameter("control.tracking_sense", tracking_sense_, static_cast<int>(d.tracking.sense),
-            "0: theta_h turns the target's direction the same way for both arms (the earlier reading); "
-            "1: of the two paths at theta_h, the one whose confluence point the target reaches first")
-      .min(0).max(1).library_field("tracking.sense");
-  parameter("control.rest_velocity", rest_velocity_, d.tracking.rest_velocity, "m/s",
-            "Target speed below which the target counts as at rest")
-      .check(Check::positive).library_field("tracking.rest_velocity");
-  parameter("control.max_hand_speed", max_hand_speed_, d.tracking.max_hand_speed, "m/s",
-            "Cap on the tracking hand speed of Eq. (19)")
-      .check(Check::positive).library_field("tracking.max_hand_speed");
-  // The capture (docs/MODEL.md §5.4): one definition, shared with the outcome rules.
-  parameter("capture.rule", capture_rule_, static_cast<int>(d.grasp.rule),
-            "0: both hands in contact in one step (the earlier reading); 1: a held grasp")
-      .min(0).max(1).library_field("grasp.rule");
-  parameter("capture.grasp_frame", grasp_frame_, static_cast<int>(d.grasp.frame),
-            "Both hands touching: they close in relative to 0 the target (the earlier reading), 1 the robot")
-      .min(0).max(1).library_field("grasp.frame");
-  parameter("capture.longest_impact", longest_impact_, d.impact.longest_impact, "s",
-            "An impact lasting this long is over even if the overlap remains (0: while the overlap lasts)")
-      .check(Check::non_negative).library_field("impact.longest_impact");
-  parameter("capture.release_time", release_time_, d.impact.release_time, "s",
-            "A contact that reopens within this time of its end is the same impact (0: every rising edge)")
-      .check(Check::non_negative).library_field("impact.release_time");
-  parameter("capture.hold_time", hold_time_, d.grasp.hold_time, "s",
-            "Both contacts held without a break at least this long (longer than one impact)")
-      .check(Check::non_negative).library_field("grasp.hold_time");
-  parameter("capture.squeeze_speed", squeeze_speed_, d.grasp.squeeze_speed, "m/s",
-            "While both hands touch: each closes in towards the target centre at this speed")
-      .check(Check::non_negative).library_field("grasp.squeeze_speed");
-  parameter("capture.max_relative_speed", max_relative_speed_, d.grasp.max_relative_speed, "m/s",
-            "Held: target centre velocity relative to the base frame below this")
-      .check(Check::positive).library_field("grasp.max_relative_speed");
-  parameter("capture.max_relative_spin", max_relative_spin_, d.grasp.max_relative_spin, "rad/s",
-            "Held: target spin relative to the base below this")
-      .check(Check::positive).library_field("grasp.max_relative_spin");
-  declare_plant_parameters(plant_, false);
+  control_fields_ = declare(controller::controller_parameter_fields(), controller::ControllerParameters{});
+  robot_fields_ = declare(plant::robot_parameter_fields(), plant::PlantParameters::paper());
 
   // Input start values: the Table 2 configuration at rest, the target between the hands.
   const plant::PlantState start = plant::paper_initial_state(plant::PlantParameters::paper(), 3.0, 0.0);
@@ -200,34 +123,12 @@ CaptureControllerUnit::CaptureControllerUnit()
   bind_internal_state(internal_);
 }
 
-controller::ControllerParameters CaptureControllerUnit::controller_parameters() const {
-  controller::ControllerParameters p;
-  p.tracking.tracking_angle = tracking_angle_deg_ * kDegree;
-  p.tracking.speed_ratio = speed_ratio_;
-  p.tracking.contact_angle = contact_angle_deg_ * kDegree;
-  p.tracking.target_radius = plant_.target.radius;
-  p.tracking.confluence_offset = confluence_offset_;
-  p.tracking.rest_speed = rest_speed_;
-  p.tracking.rest_velocity = rest_velocity_;
-  p.tracking.max_hand_speed = max_hand_speed_;
-  p.tracking.sense = static_cast<controller::TrackingSense>(tracking_sense_);
-  p.rest_at_approach_speed = rest_at_approach_speed_;
-  p.hold_stiffness = hold_stiffness_;
-  p.hold_engage_speed = hold_engage_speed_;
-  p.grasp.frame = static_cast<controller::GraspFrame>(grasp_frame_);
-  p.impact.longest_impact = longest_impact_;
-  p.impact.release_time = release_time_;
-  p.approach_speed = approach_speed_;
-  p.joint_rate_gain = joint_rate_gain_;
-  p.max_joint_torque = max_joint_torque_;
-  p.singularity_damping = singularity_damping_;
-  p.manipulability_threshold = manipulability_threshold_;
-  p.grasp.rule = static_cast<controller::CaptureRule>(capture_rule_);
-  p.grasp.hold_time = hold_time_;
-  p.grasp.squeeze_speed = squeeze_speed_;
-  p.grasp.max_relative_speed = max_relative_speed_;
-  p.grasp.max_relative_spin = max_relative_spin_;
-  return p;
+void CaptureControllerUnit::read_parameters() {
+  plant_ = plant::PlantParameters::paper();  // the target's mass properties: unused by the control law
+  read(robot_fields_, plant_);
+  control_ = {};
+  read(control_fields_, control_);
+  control_.tracking.target_radius = plant_.target.radius;
 }
 
 void CaptureControllerUnit::sample_inputs(double time) {
@@ -265,11 +166,15 @@ void CaptureControllerUnit::publish(const controller::ControllerOutputs& out) {
   confluence_y_ = out.confluence_point.y();
 }
 
-void CaptureControllerUnit::build() { controller_.emplace(plant_, controller_parameters()); }
+void CaptureControllerUnit::build() {
+  read_parameters();
+  controller_.emplace(plant_, control_);
+}
 
 void CaptureControllerUnit::update_initial_outputs() {
   // A preview from the inputs as set: the sequence is only committed by fmi2DoStep.
-  controller::CaptureController preview(plant_, controller_parameters());  // validates
+  read_parameters();
+  controller::CaptureController preview(plant_, control_);  // validates
   sample_inputs(experiment_start_);
   publish(preview.step(in_));
 }

@@ -10,11 +10,11 @@
 #include <string>
 
 #include "dualcap/controller/capture_controller.hpp"
-#include "robot_parameters.hpp"
+#include "field_unit.hpp"
 
 namespace dualcap::fmus {
 
-class CaptureControllerUnit final : public RobotUnit {
+class CaptureControllerUnit final : public FieldUnit {
  public:
   CaptureControllerUnit();
 
@@ -40,22 +40,16 @@ class CaptureControllerUnit final : public RobotUnit {
     double hold_time = 0.0;
   };
 
-  controller::ControllerParameters controller_parameters() const;
+  void read_parameters();  // the parameter variables into plant_ and control_
   void sample_inputs(double time);
   void publish(const controller::ControllerOutputs& out);
   void build();
 
-  // Parameters (the robot's live in plant_)
+  // Parameters, and what they were read into at initialization
+  DeclaredFields<controller::ControllerParameters> control_fields_;
+  DeclaredFields<plant::PlantParameters> robot_fields_;
+  controller::ControllerParameters control_;
   plant::PlantParameters plant_;
-  double tracking_angle_deg_ = 0, speed_ratio_ = 0, contact_angle_deg_ = 0, approach_speed_ = 0;
-  double confluence_offset_ = 0, joint_rate_gain_ = 0, max_joint_torque_ = 0;
-  double singularity_damping_ = 0, manipulability_threshold_ = 0;
-  double rest_speed_ = 0, rest_velocity_ = 0, max_hand_speed_ = 0, hold_stiffness_ = 0, hold_engage_speed_ = 0;
-  int tracking_sense_ = 0;
-  bool rest_at_approach_speed_ = false;
-  int capture_rule_ = 0, grasp_frame_ = 0;
-  double hold_time_ = 0, squeeze_speed_ = 0, max_relative_speed_ = 0, max_relative_spin_ = 0;
-  double longest_impact_ = 0, release_time_ = 0;
   // Inputs
   std::array<double, 6> base_{};  // x, y, theta, vx, vy, omega
   std::array<std::array<double, plant::kLinksPerArm>, plant::kArms> q_{}, qd_{};

@@ -1,11 +1,11 @@
 #include "dual_arm_plant.hpp"
 
+#include "dualcap/plant/parameter_fields.hpp"
 #include "dualcap/plant/robot_model.hpp"
 #include "dualcap/plant/state.hpp"
 
 namespace dualcap::fmus {
 
-using fmu::Check;
 
 namespace {
 
@@ -14,30 +14,17 @@ constexpr const char* kAxis[] = {"x", "y"};
 }  // namespace
 
 DualArmPlant::DualArmPlant()
-    : RobotUnit({.model_name = "DualArmPlant",
+    : FieldUnit({.model_name = "DualArmPlant",
                  .model_identifier = "DualArmPlant",
                  .description = "Planar free-floating dual-arm space robot and a free cylindrical "
                                 "target (Eq. 1), integrated by SUNDIALS over each communication step",
                  .default_experiment = {.start_time = 0.0, .stop_time = 30.0, .tolerance = 1e-8,
                                         .step_size = 1e-3}}) {
-  declare_plant_parameters(params_, true);
-
-  const plant::IntegratorSettings defaults;
-  declare_initial_conditions();
-  parameter("solver.method", method_, static_cast<int>(defaults.method),
-            "Integrator: 0 CVODE Adams, 1 CVODE BDF, 2 ARKODE explicit Runge-Kutta")
-      .min(0).max(2).library_field("method");
-  parameter("solver.rtol", rtol_, defaults.relative_tolerance, "",
-            "Relative tolerance (replaced by fmi2SetupExperiment's tolerance when defined)")
-      .check(Check::positive).library_field("relative_tolerance");
-  parameter("solver.atol", atol_, defaults.absolute_tolerance, "", "Absolute tolerance")
-      .check(Check::positive).library_field("absolute_tolerance");
-  parameter("solver.max_steps", max_steps_, static_cast<int>(defaults.max_internal_steps),
-            "Maximum internal solver steps per communication step")
-      .min(1).library_field("max_internal_steps");
-  parameter("solver.order", order_, defaults.order,
-            "Method order, 0 = the method's default (ERK: Bogacki-Shampine 3(2)); Adams 1-12, BDF 1-5, ERK 2-6 or 8")
-      .min(0).max(12).library_field("order");
+  const plant::PlantParameters table1 = plant::PlantParameters::paper();
+  robot_ = declare(plant::robot_parameter_fields(), table1);
+  target_inertia_ = declare(plant::target_inertia_fields(), table1);
+  initial_ = declare(plant::initial_condition_fields(), plant::default_initial_conditions());
+  solver_ = declare(plant::integrator_fields(), plant::IntegratorSettings{});
 
   for (int k = 0; k < plant::kArms; ++k) {
     const std::string arm = "arm" + std::to_string(k + 1);
@@ -93,54 +80,6 @@ DualArmPlant::DualArmPlant()
   bind_internal_state(internal_);
 }
 
-// The whole state at t = 0 (plant::InitialConditions, defaults = Table 2). Each variable's
-// library field is its own name, so a rejected value is reported under it.
-void DualArmPlant::declare_initial_conditions() {
-  plant::InitialConditions& c = init_;
-  const plant::InitialConditions table2;
-  c = table2;
-  c.approach_speed = 0.25;
-  auto init = [this](const std::string& name, double& value, double start, const char* unit,
-                     const std::string& description) {
-    parameter(name, value, start, unit, description).library_field(name);
-  };
-  init("init.approach_speed", c.approach_speed, c.approach_speed, "m/s",
-       "V_h: initial hand velocities +V_h (hand 1) and -V_h (hand 2) along x with zero robot momentum; "
-       "derives the joint and base rates, which must then be 0. 0: the rates below (Table 2, docs/MODEL.md §2)");
-  static constexpr const char* kPose[] = {"x", "y", "theta"};
-  static constexpr const char* kRate[] = {"vx", "vy", "omega"};
-  static constexpr const char* kPoseUnit[] = {"m", "m", "rad"};
-  static constexpr const char* kRateUnit[] = {"m/s", "m/s", "rad/s"};
-  for (int i = 0; i < 3; ++i) {
-    init(std::string("init.base.") + kPose[i], c.base_pose[i], table2.base_pose[i], kPoseUnit[i],
-         std::string("Initial base ") + kPose[i] + " (centre of mass; Table 2: 0)");
-  }
-  for (int i = 0; i < 3; ++i) {
-    init(std::string("init.base.") + kRate[i], c.base_rate[i], table2.base_rate[i], kRateUnit[i],
-         std::string("Initial base ") + kRate[i] + " (0 unless init.approach_speed = 0)");
-  }
-  for (int k = 0; k < plant::kArms; ++k) {
-    const std::string arm = "arm" + std::to_string(k + 1);
-    for (int j = 0; j < plant::kLinksPerArm; ++j) {
-      const int i = plant::kLinksPerArm * k + j;
-      const std::string joint = "joint " + std::to_string(j + 1) + " of arm " + std::to_string(k + 1);
-      init(fmu::indexed("init." + arm + ".q", j + 1), c.joint_angles[i], table2.joint_angles[i], "rad",
-           "Initial angle of " + joint + ", relative to the previous link (Table 2)");
-      init(fmu::indexed("init." + arm + ".qd", j + 1), c.joint_rates[i], table2.joint_rates[i], "rad/s",
-           "Initial rate of " + joint + " (0 unless init.approach_speed = 0)");
-    }
-  }
-  init("init.target.dx", c.target_offset.x(), plant::kReadingTargetOffsetX, "m",
-       "Initial target x offset from the midpoint between the tip-sphere centres (Table 2: 0; the default "
-       "reading: 10 mm towards hand 2, one hand first, docs/MODEL.md §2)");
-  init("init.target.dy", c.target_offset.y(), 0.0, "m",
-       "Initial target y offset from the midpoint between the tip-sphere centres (Table 2: 0)");
-  init("init.target.theta", c.target_angle, 0.0, "rad", "Initial target angle");
-  init("init.target.vx", c.target_velocity.x(), 0.0, "m/s", "Initial target velocity along x");
-  init("init.target.vy", c.target_velocity.y(), 0.0, "m/s", "Initial target velocity along y");
-  init("init.target.omega", c.target_spin, table2.target_spin, "rad/s", "Initial spin omega_t of the target (Table 2)");
-}
-
 void DualArmPlant::declare_body(const std::string& prefix, BodyOutputs& b, const std::string& what) {
   output(prefix + ".x", b.x, "m", "Position x of " + what);
   output(prefix + ".y", b.y, "m", "Position y of " + what);
@@ -159,14 +98,15 @@ std::vector<double> DualArmPlant::parameter_values() const {
   return v;
 }
 
-plant::IntegratorSettings DualArmPlant::settings() const {
-  plant::IntegratorSettings s;
-  s.method = static_cast<plant::IntegratorMethod>(method_);
-  s.relative_tolerance = experiment_.tolerance_defined ? experiment_.tolerance : rtol_;
-  s.absolute_tolerance = atol_;
-  s.max_internal_steps = max_steps_;
-  s.order = order_;
-  return s;
+void DualArmPlant::read_parameters() {
+  params_ = plant::PlantParameters::paper();
+  read(robot_, params_);
+  read(target_inertia_, params_);
+  init_ = plant::default_initial_conditions();
+  read(initial_, init_);
+  settings_ = {};
+  read(solver_, settings_);
+  if (experiment_.tolerance_defined) settings_.relative_tolerance = experiment_.tolerance;
 }
 
 plant::PlantState DualArmPlant::initial_state() const { return plant::initial_state(params_, init_); }
@@ -205,6 +145,7 @@ void DualArmPlant::publish(const plant::RobotModel& model, const plant::PlantSta
 }
 
 void DualArmPlant::update_initial_outputs() {
+  read_parameters();
   const plant::RobotModel model(params_);  // validates the parameters
   const plant::PlantState state = initial_state();
   model.evaluate(state.robot_q(), state.robot_qdot(), kinematics_);
@@ -212,15 +153,15 @@ void DualArmPlant::update_initial_outputs() {
 }
 
 void DualArmPlant::build_integrator() {
-  const plant::IntegratorSettings s = settings();
-  s.validate();
-  integrator_.emplace(params_, s);
+  read_parameters();
+  settings_.validate();
+  integrator_.emplace(params_, settings_);
   built_from_ = parameter_values();
 }
 
 void DualArmPlant::exit_initialization() {
-  const plant::PlantState state = initial_state();  // validates the parameters
   build_integrator();
+  const plant::PlantState state = initial_state();  // validates the parameters
   integrator_->reset(experiment_.start_time, state);
   integrator_->set_inputs(inputs_);
   publish(integrator_->model(), integrator_->state(), integrator_->kinematics());

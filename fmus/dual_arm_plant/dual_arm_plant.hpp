@@ -10,11 +10,11 @@
 #include <vector>
 
 #include "dualcap/plant/integrator.hpp"
-#include "robot_parameters.hpp"
+#include "field_unit.hpp"
 
 namespace dualcap::fmus {
 
-class DualArmPlant final : public RobotUnit {
+class DualArmPlant final : public FieldUnit {
  public:
   DualArmPlant();
 
@@ -50,9 +50,8 @@ class DualArmPlant final : public RobotUnit {
     double next_step_hint = 0.0;
   };
 
-  void declare_initial_conditions();
   void declare_body(const std::string& prefix, BodyOutputs& b, const std::string& what);
-  plant::IntegratorSettings settings() const;
+  void read_parameters();  // the parameter variables into params_, init_ and settings_
   plant::PlantState initial_state() const;
   // kin: the model evaluated at state (PlantIntegrator::kinematics() after a step).
   void publish(const plant::RobotModel& model, const plant::PlantState& state,
@@ -61,12 +60,16 @@ class DualArmPlant final : public RobotUnit {
   std::vector<double> parameter_values() const;
 
   // Variables
-  plant::PlantParameters params_;
-  plant::InitialConditions init_;
-  int method_ = 0, max_steps_ = 0, order_ = 0;
-  double rtol_ = 0, atol_ = 0;
+  DeclaredFields<plant::PlantParameters> robot_, target_inertia_;
+  DeclaredFields<plant::InitialConditions> initial_;
+  DeclaredFields<plant::IntegratorSettings> solver_;
   plant::PlantInputs inputs_;
   Outputs out_;
+
+  // The parameters as read at initialization (read_parameters())
+  plant::PlantParameters params_;
+  plant::InitialConditions init_;
+  plant::IntegratorSettings settings_;
 
   fmu::Experiment experiment_;
   std::optional<plant::PlantIntegrator> integrator_;

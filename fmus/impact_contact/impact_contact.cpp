@@ -2,9 +2,10 @@
 
 #include <numbers>
 
+#include "dualcap/contact/parameter_fields.hpp"
+
 namespace dualcap::fmus {
 
-using fmu::Check;
 using fmu::ValueReference;
 using fmu::Variability;
 
@@ -16,36 +17,15 @@ constexpr double kTipX = 0.2452, kTipY = 0.3365;
 }  // namespace
 
 ImpactContact::ImpactContact()
-    : Model({.model_name = "ImpactContact",
+    : FieldUnit({.model_name = "ImpactContact",
              .model_identifier = "ImpactContact",
              .description = "Spring-damper normal force and Coulomb friction between the two hand-tip "
                             "spheres and the target (Eqs. 2-9), and the target-base distance; sampled "
                             "at the start of each step and held over it",
              .default_experiment = {.start_time = 0.0, .stop_time = 30.0, .tolerance = 1e-8,
                                     .step_size = 1e-3}}) {
-  const contact::ContactParameters d;
-  parameter("contact.stiffness", stiffness_, d.stiffness, "N/m", "k_p of the normal spring (Eq. 3)")
-      .check(Check::non_negative).library_field("ContactParameters.stiffness");
-  parameter("contact.damping", damping_, d.damping, "N.s/m", "c_p of the normal damper (Eq. 3)")
-      .check(Check::non_negative).library_field("ContactParameters.damping");
-  parameter("contact.friction", friction_, d.friction, "", "Dynamic Coulomb coefficient mu (Eqs. 5-6)")
-      .check(Check::non_negative).library_field("ContactParameters.friction");
-  parameter("contact.tip_radius", tip_radius_, d.tip_radius, "m", "Radius r_s of the hand-tip spheres")
-      .check(Check::positive).library_field("ContactParameters.tip_radius");
-  parameter("contact.target_radius", target_radius_, d.target_radius, "m", "Radius r_t of the target")
-      .check(Check::positive).library_field("ContactParameters.target_radius");
-  parameter("contact.normal_law", normal_law_, static_cast<int>(d.normal_law),
-            "0: F_n = max(0, k delta + c delta_dot) (clamped, docs/MODEL.md §3); 1: Eq. (3) as printed")
-      .min(0).max(1).library_field("ContactParameters.normal_law");
-  parameter("contact.friction_regularisation", regularisation_, d.friction_regularisation, "m/s",
-            "> 0 replaces sgn(v) by tanh(v / this) in the friction law; 0 follows the paper")
-      .check(Check::non_negative).library_field("ContactParameters.friction_regularisation");
-  parameter("base.width", base_geometry_.width, contact::BaseGeometry{}.width, "m",
-            "Base width along base x, for the target-base distance")
-      .check(Check::positive).library_field("BaseGeometry.width");
-  parameter("base.depth", base_geometry_.depth, contact::BaseGeometry{}.depth, "m",
-            "Base depth along base y, for the target-base distance")
-      .check(Check::positive).library_field("BaseGeometry.depth");
+  contact_fields_ = declare(contact::contact_parameter_fields(), contact::ContactParameters{});
+  base_fields_ = declare(contact::base_geometry_fields(), contact::BaseGeometry{});
 
   tip_[0] = {-kTipX, kTipY, 0.0, 0, 0, 0};
   tip_[1] = {kTipX, kTipY, std::numbers::pi, 0, 0, 0};
@@ -108,20 +88,12 @@ std::array<ValueReference, 6> ImpactContact::declare_body(const std::string& pre
           input(prefix + ".omega", b.omega, b.omega, "rad/s", "Angular velocity of " + what)};
 }
 
-contact::ContactParameters ImpactContact::contact_parameters() const {
-  contact::ContactParameters p;
-  p.stiffness = stiffness_;
-  p.damping = damping_;
-  p.friction = friction_;
-  p.tip_radius = tip_radius_;
-  p.target_radius = target_radius_;
-  p.normal_law = normal_law_ == 1 ? contact::NormalLaw::literal : contact::NormalLaw::clamped;
-  p.friction_regularisation = regularisation_;
-  return p;
-}
-
-void ImpactContact::validate() const {
-  contact_parameters().validate();
+void ImpactContact::read_parameters() {
+  params_ = {};
+  read(contact_fields_, params_);
+  params_.validate();
+  base_geometry_ = {};
+  read(base_fields_, base_geometry_);
   base_geometry_.validate();
 }
 
@@ -144,12 +116,11 @@ void ImpactContact::evaluate(double time) {
   target_fy_ = on_target.force.y();
   target_mz_ = on_target.moment;
   base_distance_ = contact::target_base_distance(base_geometry_, {base_x_, base_y_}, base_theta_,
-                                                 target.position, target_radius_);
+                                                 target.position, params_.target_radius);
 }
 
 void ImpactContact::update_initial_outputs() {
-  validate();
-  params_ = contact_parameters();
+  read_parameters();
   evaluate(0.0);
 }
 

@@ -8,11 +8,11 @@
 
 #include "dualcap/contact/base_proximity.hpp"
 #include "dualcap/contact/tip_contact.hpp"
-#include "dualcap/fmu/model.hpp"
+#include "field_unit.hpp"
 
 namespace dualcap::fmus {
 
-class ImpactContact final : public fmu::Model {
+class ImpactContact final : public FieldUnit {
  public:
   ImpactContact();
 
@@ -34,15 +34,12 @@ class ImpactContact final : public fmu::Model {
 
   std::array<fmu::ValueReference, 6> declare_body(const std::string& prefix, Body& b,
                                                   const std::string& what);
-  contact::ContactParameters contact_parameters() const;
-  void validate() const;
+  void read_parameters();  // the parameter variables into params_ and base_geometry_, validated
   void evaluate(double time);
 
   // Parameters
-  double stiffness_ = 0, damping_ = 0, friction_ = 0, tip_radius_ = 0, target_radius_ = 0;
-  int normal_law_ = 0;
-  double regularisation_ = 0;
-  contact::BaseGeometry base_geometry_;
+  DeclaredFields<contact::ContactParameters> contact_fields_;
+  DeclaredFields<contact::BaseGeometry> base_fields_;
   // Inputs
   std::array<Body, 2> tip_;
   Body target_;
@@ -51,7 +48,8 @@ class ImpactContact final : public fmu::Model {
   std::array<ContactOutputs, 2> contact_;
   double target_fx_ = 0, target_fy_ = 0, target_mz_ = 0, base_distance_ = 0;
 
-  contact::ContactParameters params_;  // built from the variables at initialization
+  contact::ContactParameters params_;  // read from the variables at initialization
+  contact::BaseGeometry base_geometry_;
 };
 
 }  // namespace dualcap::fmus

@@ -4,7 +4,6 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -71,7 +70,7 @@ int case_main(std::span<const std::string_view> words) {
   settings.out_dir = args.value("--out").value_or("case" + number);
   std::set<std::string> warnings;
   check_step(settings.spec, args.has("--force"), warnings);
-  const double step = settings.spec.scenario.communication_step;
+  const double step = settings.spec.communication_step;
   if (const auto h = args.number("--output-interval")) {
     if (*h < 0) throw UsageError("--output-interval must be >= 0");
     settings.output_interval = *h;
@@ -92,10 +91,10 @@ int case_main(std::span<const std::string_view> words) {
   const sweep::CaseReport report = sweep::run_case(settings);
   const auto& v = report.summary.verdict;
   // The triple as run: --set may have changed the case's own.
-  const direct::Scenario& ran = settings.spec.scenario;
+  const sweep::RunSpec& ran = settings.spec;
   std::printf("case %d (theta_h = %g deg, K_h = %g, V_h = %g m/s), engine %s: %s at t = %.3f s\n", paper->number,
-              ran.control.tracking.tracking_angle * 180.0 / std::numbers::pi, ran.control.tracking.speed_ratio,
-              ran.initial.approach_speed, engine.kind.c_str(), scenario::to_string(v.outcome), v.time);
+              ran.value("controller.control.tracking_angle"), ran.value("controller.control.speed_ratio"),
+              ran.value("plant.init.approach_speed"), engine.kind.c_str(), scenario::to_string(v.outcome), v.time);
   std::printf("  %s; impacts %d + %d; final omega target %.4f, base %.4f rad/s; max normal force %.3g N\n",
               v.reason.c_str(), report.summary.impacts[0], report.summary.impacts[1], report.summary.final_target_spin,
               report.summary.final_base_spin, report.summary.max_normal_force);

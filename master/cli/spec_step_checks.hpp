@@ -40,9 +40,9 @@ inline void check_step(double step, double end_time, bool force, std::set<std::s
 // step, is stable only below controller::servo_step_limit (1.4 ms at the default gain; Case 3
 // at 2 ms ends in escape instead of capture).
 inline void check_step(const sweep::RunSpec& spec, bool force, std::set<std::string>& warnings) {
-  const double step = spec.scenario.communication_step;
+  const double step = spec.communication_step;
   check_step(step, spec.options.rules.end_time, force, warnings);
-  const double gain = spec.scenario.control.joint_rate_gain;
+  const double gain = spec.value("controller.control.joint_rate_gain");
   if (gain > 0.0 && step >= controller::servo_step_limit(gain)) {
     warnings.insert(StepNames{}.step + std::string(" ") + master::model::to_text(step) +
                     " s is at or above the joint-rate servo's stability limit " +

@@ -3,6 +3,7 @@
 # master's loop like the capture system.
 add_library(dualcap_direct STATIC
   src/scenario.cpp
+  src/unit_parameters.cpp
   src/direct_simulation.cpp
   src/in_process_simulation.cpp
 )

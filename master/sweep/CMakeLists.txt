@@ -5,6 +5,7 @@ add_library(dualcap_sweep STATIC
   src/result_mat.cpp
   src/run_spec.cpp
   src/parameter_table.cpp
+  src/capture_parameters.cpp
   src/grid.cpp
   src/design.cpp
   src/design_text.cpp

@@ -42,9 +42,8 @@ std::vector<std::string> robot_parameters(bool with_target_inertia) {
       for (const std::string f : {".mass", ".inertia", ".length", ".com_ratio"}) p.push_back(arm + link + f);
     }
   }
-  p.push_back("tip.radius");
+  append(p, {"tip.radius", "target.radius"});
   if (with_target_inertia) append(p, {"target.mass", "target.inertia"});
-  p.push_back("target.radius");
   return p;
 }
 
@@ -84,8 +83,8 @@ Expected expected_variables(const std::string& unit) {
                        "target.fy", "target.mz", "contact1", "contact2", "penetration1", "penetration2",
                        "normal_force1", "normal_force2", "contact_angle1", "contact_angle2", "slip1",
                        "slip2", "base_distance"});
-    e.parameters = {"contact.stiffness", "contact.damping", "contact.friction", "contact.tip_radius",
-                    "contact.target_radius", "contact.normal_law", "contact.friction_regularisation",
+    e.parameters = {"contact.stiffness", "contact.damping", "contact.friction", "tip.radius",
+                    "target.radius", "contact.normal_law", "contact.friction_regularisation",
                     "base.width", "base.depth"};
   } else {
     append(e.inputs, body("base"));

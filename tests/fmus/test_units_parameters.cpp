@@ -56,8 +56,8 @@ INSTANTIATE_TEST_SUITE_P(
         // Only the plant library knows which orders ERK offers: its message, under our name.
         BadParameter{DUALCAP_PLANT_FMU, "solver.order", 7, true, "invalid parameter solver.order = 7: order must be"},
         BadParameter{DUALCAP_CONTACT_FMU, "contact.stiffness", -900.0, false, "invalid parameter contact.stiffness = -900: must be >= 0"},
-        BadParameter{DUALCAP_CONTACT_FMU, "contact.tip_radius", 0.0, false, "invalid parameter contact.tip_radius = 0: must be > 0"},
-        BadParameter{DUALCAP_CONTACT_FMU, "contact.target_radius", -1.0, false, "invalid parameter contact.target_radius = -1"},
+        BadParameter{DUALCAP_CONTACT_FMU, "tip.radius", 0.0, false, "invalid parameter tip.radius = 0: must be > 0"},
+        BadParameter{DUALCAP_CONTACT_FMU, "target.radius", -1.0, false, "invalid parameter target.radius = -1"},
         BadParameter{DUALCAP_CONTACT_FMU, "contact.normal_law", 2, true, "invalid parameter contact.normal_law = 2"},
         BadParameter{DUALCAP_CONTACT_FMU, "base.width", NAN, false, "invalid parameter base.width = nan"},
         BadParameter{DUALCAP_CONTROLLER_FMU, "control.tracking_angle", 200.0, false, "invalid parameter control.tracking_angle = 200: is above its max"},

@@ -1,5 +1,7 @@
 #include "support.hpp"
 
+#include "dualcap/sweep/parameter_table.hpp"
+
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -69,14 +71,20 @@ std::string without_wall_time(const std::string& table) {
   return out;
 }
 
+void set(RunSpec& spec, std::string_view name, double value) { parameter_table().at(name).set(spec, value); }
+
+direct::Scenario scenario_of(const RunSpec& spec) {
+  return direct::Scenario::of(spec.settings, spec.communication_step, spec.contact_step);
+}
+
 SweepSettings small_sweep(const std::filesystem::path& out, unsigned jobs, const std::string& grid) {
   SweepSettings s;
   s.out_dir = out;
   // The earlier capture rule at Table 2's midpoint: the small grid's runs decide within 0.3 s
   // (V_h = 0.25 captures at the first touch of both hands, 0.18 s), which keeps the sweep tests fast.
   s.base.options.rules.end_time = kSmallEndTime;
-  s.base.scenario.control.grasp.rule = controller::CaptureRule::simultaneous_touch;
-  s.base.scenario.initial.target_offset = Vec2::Zero();
+  set(s.base, "controller.capture.rule", 0);  // simultaneous touch
+  set(s.base, "plant.init.target.dx", 0.0);
   s.assignments = {"run.end_time=0.3", "controller.capture.rule=0", "plant.init.target.dx=0"};
   s.design = std::make_shared<GridDesign>(parse_grid(grid, "small.grid"));
   s.engine = engine_factory(EngineKind::direct);

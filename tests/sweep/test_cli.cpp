@@ -125,8 +125,12 @@ TEST(CaseCommand, SetChangesTheRunAndBadNamesAreRefusedWithTheList) {
 
   const auto unknown = run_dualcap({"case", "3", "--set", "contact.contact.stifness=1"}, dir.path());
   EXPECT_EQ(unknown.exit_code, 2);
-  EXPECT_NE(unknown.err.find("unknown parameter \"contact.contact.stifness\" (known: controller.control.tracking_angle,"), std::string::npos)
+  EXPECT_NE(unknown.err.find("unknown parameter \"contact.contact.stifness\": did you mean contact.contact.stiffness?"),
+            std::string::npos)
       << unknown.err;
+  const auto far = run_dualcap({"case", "3", "--set", "springiness=1"}, dir.path());
+  EXPECT_EQ(far.exit_code, 2);
+  EXPECT_NE(far.err.find("unknown parameter \"springiness\" (known: plant.base.mass,"), std::string::npos) << far.err;
   const auto bad_value = run_dualcap({"case", "1", "--set", "contact.contact.friction=lots"}, dir.path());
   EXPECT_EQ(bad_value.exit_code, 2);
   EXPECT_EQ(bad_value.err, "dualcap case: error: contact.contact.friction: \"lots\" is not a number\n");

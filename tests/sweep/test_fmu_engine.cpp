@@ -73,7 +73,7 @@ TEST(FmuEngine, AgreesWithTheInProcessEngineThroughTheImpacts) {
 // first contact is one-sided, agrees through the repeated, alternating impacts it gives.
 TEST(FmuEngine, AgreesOnAnOffCentreStartThroughRepeatedImpacts) {
   RunSpec spec = RunSpec::paper_case(*scenario::paper_case(3));
-  spec.scenario.initial.target_offset = Vec2(0.01, 0.0);
+  support::set(spec, "plant.init.target.dx", 0.01);
   spec.options.rules.end_time = 4.0;
   const auto a = expect_engines_agree(spec);
   EXPECT_GE(a.impacts[0], 2);
@@ -105,10 +105,10 @@ TEST(FmuEngine, AgreesWithTheInProcessEngineWhenStepsAreRefinedInContact) {
   RunSpec spec = RunSpec::paper_case(*scenario::paper_case(3));
   spec.options.stop_when_decided = false;
   spec.options.rules.end_time = 0.4;  // the first impacts
-  spec.scenario.contact_step = 1e-4;
+  spec.contact_step = 1e-4;
   const auto refined = expect_engines_agree(spec);
   EXPECT_GE(refined.impacts[0] + refined.impacts[1], 2);
-  spec.scenario.contact_step = 0.0;
+  spec.contact_step = 0.0;
   Record coarse;
   (void)DirectEngine().run(spec, &coarse);
   EXPECT_NE(coarse.signals.back().target_spin, refined.final_target_spin);  // the refinement acted
@@ -120,7 +120,7 @@ TEST(FmuEngine, RefusesWhatTheFmusDoNotOffer) {
   continuous.options.coupling = direct::ContactCoupling::continuous;
   EXPECT_THROW((void)fmu.run(continuous), std::invalid_argument);
   RunSpec invalid;
-  invalid.scenario.contact.stiffness = -1.0;
+  support::set(invalid, "contact.contact.stiffness", -1.0);
   EXPECT_THROW((void)fmu.run(invalid), std::invalid_argument);
   EXPECT_THROW((void)engine_factory(EngineKind::fmu, {"/nonexistent/capture.ssp"}), std::invalid_argument);
 }

@@ -9,6 +9,7 @@
 
 #include "dualcap/sweep/design.hpp"
 #include "dualcap/sweep/grid.hpp"
+#include "support.hpp"
 
 using namespace dualcap::sweep;
 
@@ -110,10 +111,10 @@ TEST(Grid, ThePaperGridIsTheSixHundredSixtyRunsOfSection62) {
 TEST(Grid, RunSpecAppliesTheRunsValuesToTheBase) {
   const GridDesign design(paper_grid());
   RunSpec base;
-  base.scenario.contact.friction = 0.3;
+  support::set(base, "contact.contact.friction", 0.3);
   const RunSpec spec = run_spec(base, design, 659);  // the last: 45 deg, 21, 0.3 m/s
-  EXPECT_NEAR(spec.scenario.control.tracking.tracking_angle, 45.0 * M_PI / 180.0, 1e-15);
-  EXPECT_EQ(spec.scenario.control.tracking.speed_ratio, 21.0);
-  EXPECT_EQ(spec.scenario.control.approach_speed, 0.3);
-  EXPECT_EQ(spec.scenario.contact.friction, 0.3);
+  EXPECT_NEAR(support::scenario_of(spec).control.tracking.tracking_angle, 45.0 * M_PI / 180.0, 1e-15);
+  EXPECT_EQ(support::scenario_of(spec).control.tracking.speed_ratio, 21.0);
+  EXPECT_EQ(support::scenario_of(spec).control.approach_speed, 0.3);
+  EXPECT_EQ(support::scenario_of(spec).contact.friction, 0.3);
 }

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "dualcap/sweep/parameter_table.hpp"
+#include "support.hpp"
 
 using namespace dualcap;
 using namespace dualcap::sweep;
@@ -84,41 +85,41 @@ TEST(ParameterTable, SettersReachTheScenarioFieldsInTheirUnits) {
                              "contact.contact.stiffness=1200", "contact.contact.friction=0.3", "plant.init.target.omega=-2",
                              "plant.init.target.vx=0.01", "run.end_time=12", "run.step=0.0005",
                              "contact.contact.normal_law=1"});
-  EXPECT_NEAR(spec.scenario.control.tracking.tracking_angle, 80.0 * std::numbers::pi / 180.0, 1e-15);
-  EXPECT_EQ(spec.scenario.control.tracking.speed_ratio, 13.0);
-  EXPECT_EQ(spec.scenario.control.approach_speed, 0.1);
-  EXPECT_EQ(spec.scenario.initial.approach_speed, 0.1);  // V_h: both the plant's and the controller's
-  EXPECT_EQ(spec.scenario.contact.stiffness, 1200.0);
-  EXPECT_EQ(spec.scenario.contact.friction, 0.3);
-  EXPECT_EQ(spec.scenario.initial.target_spin, -2.0);
-  EXPECT_EQ(spec.scenario.initial.target_velocity.x(), 0.01);
+  EXPECT_NEAR(support::scenario_of(spec).control.tracking.tracking_angle, 80.0 * std::numbers::pi / 180.0, 1e-15);
+  EXPECT_EQ(support::scenario_of(spec).control.tracking.speed_ratio, 13.0);
+  EXPECT_EQ(support::scenario_of(spec).control.approach_speed, 0.1);
+  EXPECT_EQ(support::scenario_of(spec).initial.approach_speed, 0.1);  // V_h: both the plant's and the controller's
+  EXPECT_EQ(support::scenario_of(spec).contact.stiffness, 1200.0);
+  EXPECT_EQ(support::scenario_of(spec).contact.friction, 0.3);
+  EXPECT_EQ(support::scenario_of(spec).initial.target_spin, -2.0);
+  EXPECT_EQ(support::scenario_of(spec).initial.target_velocity.x(), 0.01);
   EXPECT_EQ(spec.options.rules.end_time, 12.0);
-  EXPECT_EQ(spec.scenario.communication_step, 0.0005);
-  EXPECT_EQ(spec.scenario.contact.normal_law, contact::NormalLaw::literal);
+  EXPECT_EQ(spec.communication_step, 0.0005);
+  EXPECT_EQ(support::scenario_of(spec).contact.normal_law, contact::NormalLaw::literal);
   // The initial state follows V_h: hand 1 starts at +V_h along x.
   EXPECT_NO_THROW(spec.validate());
 }
 
 TEST(ParameterTable, RadiiKeepTheContactAndTheTrackingConsistent) {
   const RunSpec spec = with({"plant.target.radius=0.12", "plant.tip.radius=0.08"});
-  EXPECT_EQ(spec.scenario.plant.target.radius, 0.12);
-  EXPECT_EQ(spec.scenario.contact.target_radius, 0.12);
-  EXPECT_EQ(spec.scenario.control.tracking.target_radius, 0.12);
-  EXPECT_EQ(spec.scenario.contact.tip_radius, 0.08);
+  EXPECT_EQ(support::scenario_of(spec).plant.target.radius, 0.12);
+  EXPECT_EQ(support::scenario_of(spec).contact.target_radius, 0.12);
+  EXPECT_EQ(support::scenario_of(spec).control.tracking.target_radius, 0.12);
+  EXPECT_EQ(support::scenario_of(spec).contact.tip_radius, 0.08);
   EXPECT_NO_THROW(spec.validate());  // validate() refuses radii that differ between the units
 }
 
 TEST(ParameterTable, BothArmsRowsMoveTheMirrorImagesTogether) {
   const RunSpec spec = with({"both_arms.link3.com_ratio=0.7", "plant.arm2.link1.mass=0.6"});
-  EXPECT_EQ(spec.scenario.plant.arms[0].links[2].com_ratio, 0.7);
-  EXPECT_EQ(spec.scenario.plant.arms[1].links[2].com_ratio, 0.7);
-  EXPECT_EQ(spec.scenario.plant.arms[1].links[0].mass, 0.6);
-  EXPECT_EQ(spec.scenario.plant.arms[0].links[0].mass, RunSpec{}.scenario.plant.arms[0].links[0].mass);
+  EXPECT_EQ(support::scenario_of(spec).plant.arms[0].links[2].com_ratio, 0.7);
+  EXPECT_EQ(support::scenario_of(spec).plant.arms[1].links[2].com_ratio, 0.7);
+  EXPECT_EQ(support::scenario_of(spec).plant.arms[1].links[0].mass, 0.6);
+  EXPECT_EQ(support::scenario_of(spec).plant.arms[0].links[0].mass, support::scenario_of(RunSpec{}).plant.arms[0].links[0].mass);
 }
 
 TEST(ParameterTable, UnknownNamesAreRefusedWithTheList) {
-  const std::string message = error_of([] { (void)parse_assignment("contact.contact.stifness=900"); });
-  EXPECT_NE(message.find("unknown parameter \"contact.contact.stifness\""), std::string::npos) << message;
+  const std::string message = error_of([] { (void)parse_assignment("springiness=900"); });
+  EXPECT_NE(message.find("unknown parameter \"springiness\" (known: "), std::string::npos) << message;
   for (const Parameter& p : parameter_table().parameters()) EXPECT_NE(message.find(p.name), std::string::npos) << p.name;
 }
 
@@ -129,9 +130,9 @@ TEST(ParameterTable, ValuesOfTheWrongKindAreRefusedNamingParameterAndValue) {
   EXPECT_EQ(error_of([] { (void)parse_assignment("contact.contact.stiffness=inf"); }), "contact.contact.stiffness: inf is not a finite number");
   EXPECT_EQ(error_of([] { (void)parse_assignment("plant.solver.method=0.5"); }), "plant.solver.method: 0.5 is not a whole number");
   EXPECT_EQ(error_of([] { (void)with({"contact.contact.normal_law=2"}); }),
-            "contact.contact.normal_law must be 0 (clamped) or 1 (literal) (got 2)");
+            "contact.contact.normal_law must be in 0 .. 1 (got 2)");
   EXPECT_EQ(error_of([] { (void)parse_assignment("stiffness"); }), "\"stiffness\" is not NAME=VALUE");
-  EXPECT_EQ(error_of([] { (void)with({"plant.solver.method=7"}); }), "plant.solver.method must be 0, 1 or 2 (got 7)");
+  EXPECT_EQ(error_of([] { (void)with({"plant.solver.method=7"}); }), "plant.solver.method must be in 0 .. 2 (got 7)");
   // Kinds that parse: integers, reals with exponents and spaces.
   EXPECT_EQ(parse_assignment("plant.solver.method=1").value, 1.0);
   EXPECT_EQ(parse_assignment("contact.contact.stiffness = 1.5e3").value, 1500.0);
@@ -150,27 +151,33 @@ TEST(ParameterTable, ListingShowsEveryNameWithItsDefault) {
   for (const Parameter& p : parameter_table().parameters()) EXPECT_NE(listing.find(p.name + " "), std::string::npos) << p.name;
   EXPECT_NE(listing.find("contact.contact.stiffness                    N/m        real     900"), std::string::npos) << listing;
   // Mirrors and aliases show what they set.
-  EXPECT_NE(listing.find("also sets: controller.base.width contact.base.width"), std::string::npos) << listing;
+  EXPECT_NE(listing.find("also sets: contact.base.width controller.base.width"), std::string::npos) << listing;
   EXPECT_NE(listing.find("alias of: plant.init.approach_speed controller.control.approach_speed"), std::string::npos)
       << listing;
 }
 
 TEST(ParameterTable, AMirrorNameIsTheSameRowAsThePlantName) {
-  // The robot's geometry is declared by plant and controller: either name sets the one value.
+  // The robot's geometry is declared by plant and controller, the radii by all three units under
+  // one variable name: any of the names sets the one value.
   EXPECT_EQ(&parameter_table().at("controller.arm1.link3.length"), &parameter_table().at("plant.arm1.link3.length"));
-  EXPECT_EQ(&parameter_table().at("contact.contact.tip_radius"), &parameter_table().at("plant.tip.radius"));
+  EXPECT_EQ(&parameter_table().at("contact.tip.radius"), &parameter_table().at("plant.tip.radius"));
+  EXPECT_EQ(&parameter_table().at("controller.target.radius"), &parameter_table().at("plant.target.radius"));
   const RunSpec spec = with({"controller.arm2.link3.length=0.07"});
-  EXPECT_EQ(spec.scenario.plant.arms[1].links[2].length, 0.07);
+  EXPECT_EQ(support::scenario_of(spec).plant.arms[1].links[2].length, 0.07);
 }
 
-TEST(ParameterTable, NamesOfTheEarlierReleaseAreRefusedWithTheNewName) {
+TEST(ParameterTable, AShortenedOrMistypedNameIsRefusedWithTheNameItMeans) {
+  // The release before the system's names dropped the component or the group.
   EXPECT_EQ(error_of([] { (void)parse_assignment("control.tracking_angle=80"); }),
-            "parameter \"control.tracking_angle\" is now controller.control.tracking_angle (names are the capture "
-            "system's: dualcap sweep --list-parameters)");
-  EXPECT_NE(error_of([] { (void)parse_assignment("contact.clamped=1"); }).find("is now contact.contact.normal_law"),
+            "unknown parameter \"control.tracking_angle\": did you mean controller.control.tracking_angle? (names are "
+            "the capture system's: dualcap sweep --list-parameters)");
+  EXPECT_NE(error_of([] { (void)parse_assignment("step=1e-3"); }).find("did you mean run.step?"), std::string::npos);
+  EXPECT_NE(error_of([] { (void)parse_assignment("target.mass=1"); }).find("did you mean plant.target.mass?"),
             std::string::npos);
-  EXPECT_NE(error_of([] { (void)parse_assignment("integrator.rtol=1e-9"); }).find("is now plant.solver.rtol"),
+  EXPECT_NE(error_of([] { (void)parse_assignment("plant.solver.rtoll=1e-9"); }).find("did you mean plant.solver.rtol?"),
             std::string::npos);
+  // Two rows end in it (both arms): no guess, the list.
+  EXPECT_NE(error_of([] { (void)parse_assignment("link1.mass=1"); }).find("(known: "), std::string::npos);
 }
 
 TEST(ParameterTable, EveryPlantInitialStateVariableHasAName) {
@@ -183,6 +190,6 @@ TEST(ParameterTable, EveryPlantInitialStateVariableHasAName) {
     EXPECT_NE(parameter_table().find(name), nullptr) << name;
   }
   const RunSpec spec = with({"plant.init.arm1.q[2]=-1.5", "plant.init.base.theta=0.1"});
-  EXPECT_EQ(spec.scenario.initial.joint_angles[1], -1.5);
-  EXPECT_EQ(spec.scenario.initial.base_pose[2], 0.1);
+  EXPECT_EQ(support::scenario_of(spec).initial.joint_angles[1], -1.5);
+  EXPECT_EQ(support::scenario_of(spec).initial.base_pose[2], 0.1);
 }

@@ -59,7 +59,7 @@ TEST(Trajectory, DrawingPointsAreTheForwardKinematicsOfTheStatesColumns) {
   EXPECT_EQ(c["time"].back(), summary.end_time);
   EXPECT_NEAR(c["time"][37], 0.37, 1e-12);
 
-  const auto& p = spec.scenario.plant;
+  const auto p = support::scenario_of(spec).plant;
   for (std::size_t i = 0; i < c["time"].size(); i += 10) {
     const double xb = c["base.x"][i], yb = c["base.y"][i], tb = c["base.theta"][i];
     const double ct = std::cos(tb), st = std::sin(tb);
@@ -115,8 +115,8 @@ TEST(Trajectory, EveryPointReachesTheObserverAndSumsToTheSummary) {
 TEST(Trajectory, TheLastPointIsWrittenEvenOffTheOutputGrid) {
   ScratchDir dir("trajectory");
   RunSpec spec = RunSpec::paper_case(*scenario::paper_case(3));
-  spec.scenario.control.grasp.rule = controller::CaptureRule::simultaneous_touch;  // stops at 0.183 s
-  spec.scenario.initial.target_offset = Vec2::Zero();  // Table 2's midpoint: both hands touch at once
+  support::set(spec, "controller.capture.rule", 0);  // simultaneous touch: stops at 0.183 s
+  support::set(spec, "plant.init.target.dx", 0.0);  // Table 2's midpoint: both hands touch at once
   TrajectoryCsv csv(dir / "t.csv", 0.05);
   DirectEngine engine;
   const auto summary = engine.run(spec, &csv);
@@ -130,7 +130,7 @@ TEST(Trajectory, TheLastPointIsWrittenEvenOffTheOutputGrid) {
 
 TEST(Trajectory, AnInvalidSpecIsRefusedBeforeAnyStep) {
   RunSpec spec;
-  spec.scenario.contact.damping = -1.0;
+  support::set(spec, "contact.contact.damping", -1.0);
   Collect collect;
   DirectEngine engine;
   EXPECT_THROW((void)engine.run(spec, &collect), std::invalid_argument);

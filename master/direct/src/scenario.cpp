@@ -8,7 +8,7 @@
 namespace dualcap::direct {
 
 Scenario Scenario::paper(double tracking_angle_deg, double speed_ratio, double approach_speed) {
-  Scenario s;
+  Scenario s = of_defaults();
   s.control.tracking.tracking_angle = tracking_angle_deg * std::numbers::pi / 180.0;
   s.control.tracking.speed_ratio = speed_ratio;
   s.control.approach_speed = approach_speed;
@@ -20,6 +20,7 @@ Scenario Scenario::paper(double tracking_angle_deg, double speed_ratio, double a
 void Scenario::propagate_geometry() {
   contact.tip_radius = plant.tip_radius;
   contact.target_radius = plant.target.radius;
+  base = {plant.base.width, plant.base.depth};
   control.tracking.target_radius = plant.target.radius;
 }
 
@@ -42,9 +43,10 @@ void Scenario::validate() const {
   }
   initial.validate();
   if (contact.tip_radius != plant.tip_radius || contact.target_radius != plant.target.radius ||
+      base.width != plant.base.width || base.depth != plant.base.depth ||
       control.tracking.target_radius != plant.target.radius) {
     throw std::invalid_argument(
-        "contact/controller radii differ from the plant's: call propagate_geometry()");
+        "contact/controller geometry differs from the plant's: call propagate_geometry()");
   }
 }
 

@@ -53,7 +53,7 @@ CaseReport run_case(const CaseSettings& s) {
   // engine (a bad --system).
   s.spec.validate();
   if (s.output_interval > 0.0) {
-    master::check_output_interval(s.output_interval, s.spec.scenario.communication_step, "output interval");
+    master::check_output_interval(s.output_interval, s.spec.communication_step, "output interval");
   }
   const auto engine = s.engine();
   std::filesystem::create_directories(s.out_dir);

@@ -1,12 +1,15 @@
 #include "dualcap/sweep/direct_engine.hpp"
 
+#include "dualcap/direct/scenario.hpp"
 #include "dualcap/scenario/direct_run.hpp"
 
 namespace dualcap::sweep {
 
 scenario::RunSummary DirectEngine::run(const RunSpec& spec, RunObserver* observer) {
   spec.validate();
-  return scenario::run_direct(spec.scenario, spec.options, trajectory_points(spec.scenario.plant, observer));
+  // The libraries' structs set from the names, through the tables the FMUs declare from.
+  const direct::Scenario scenario = direct::Scenario::of(spec.settings, spec.communication_step, spec.contact_step);
+  return scenario::run_direct(scenario, spec.options, trajectory_points(scenario.plant, observer));
 }
 
 }  // namespace dualcap::sweep

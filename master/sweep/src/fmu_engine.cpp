@@ -5,33 +5,29 @@
 #include <vector>
 
 #include "dualcap/direct/capture_channels.hpp"
+#include "dualcap/direct/scenario.hpp"
 #include "dualcap/master/ssp/system_package.hpp"
 #include "dualcap/master/system/system.hpp"
 #include "dualcap/master/system/system_simulation.hpp"
 #include "dualcap/scenario/capture_run.hpp"
-#include "dualcap/sweep/parameter_table.hpp"
 
 namespace dualcap::sweep {
 namespace {
 
-// Every parameter of the three units from the spec, typed, straight from the parameter table
-// (the .ssd's bindings are overridden): each system row's value goes to its variable and its
-// mirrors; run-level rows are the master's, aliases are carried by their system rows.
+// Every parameter of the three units as a start value of its variable, typed (the .ssd's
+// bindings are overridden).
 std::vector<master::SystemStartValue> start_values(const master::System& system, const RunSpec& spec) {
   std::vector<master::SystemStartValue> out;
-  for (const Parameter& p : parameter_table().parameters()) {
-    if (p.scope != Scope::system) continue;
-    const double value = p.get(spec);
-    for (const std::string& name : p.writes) {
-      const auto port = system.find(name);
-      if (!port) throw std::runtime_error("the capture system has no parameter " + name);
-      switch (system.type_of(*port)) {
-        case master::model::VariableType::Real: out.push_back({*port, value}); break;
-        case master::model::VariableType::Integer:
-        case master::model::VariableType::Enumeration: out.push_back({*port, static_cast<std::int32_t>(value)}); break;
-        case master::model::VariableType::Boolean: out.push_back({*port, value != 0.0}); break;
-        case master::model::VariableType::String: throw std::runtime_error(name + " is a String: not a parameter of the table");
-      }
+  for (const direct::Setting& setting : spec.settings) {
+    const std::string name(setting.name);
+    const auto port = system.find(name);
+    if (!port) throw std::runtime_error("the capture system has no parameter " + name);
+    switch (system.type_of(*port)) {
+      case master::model::VariableType::Real: out.push_back({*port, setting.value}); break;
+      case master::model::VariableType::Integer:
+      case master::model::VariableType::Enumeration: out.push_back({*port, static_cast<std::int32_t>(setting.value)}); break;
+      case master::model::VariableType::Boolean: out.push_back({*port, setting.value != 0.0}); break;
+      case master::model::VariableType::String: throw std::runtime_error(name + " is a String: not a unit parameter");
     }
   }
   return out;
@@ -65,7 +61,9 @@ FmuEngine::~FmuEngine() = default;
 
 scenario::RunSummary FmuEngine::run(const RunSpec& spec, RunObserver* observer) {
   spec.validate();
-  const direct::Scenario& s = spec.scenario;
+  // The outcome rules and the drawing of the robot read the robot's geometry and the grasp rule
+  // off the same settings.
+  const direct::Scenario s = direct::Scenario::of(spec.settings, spec.communication_step, spec.contact_step);
   if (spec.options.coupling != direct::ContactCoupling::sampled) {
     throw std::invalid_argument("the FMU engine couples by sample and hold only");
   }

@@ -4,6 +4,7 @@
 #include "dualcap/contact/base_proximity.hpp"
 #include "dualcap/contact/tip_contact.hpp"
 #include "dualcap/controller/capture_controller.hpp"
+#include "dualcap/direct/unit_parameters.hpp"
 #include "dualcap/plant/integrator.hpp"
 
 namespace dualcap::direct {
@@ -12,6 +13,7 @@ struct Scenario {
   plant::PlantParameters plant = plant::PlantParameters::paper();
   plant::IntegratorSettings integrator{};
   contact::ContactParameters contact{};
+  contact::BaseGeometry base{};  // the contact's copy of plant.base's rectangle
   controller::ControllerParameters control{};
   // The state at t = 0 (Table 2); its approach_speed is the plant's V_h, which paper() also
   // gives the controller's approach command.
@@ -21,15 +23,24 @@ struct Scenario {
   // communication_step must be a whole multiple of it. 0: off.
   double contact_step = 0.0;  // s
 
+  // The units' defaults (unit_parameters()' starts).
+  static Scenario of_defaults();
+  // The units' defaults with `settings` applied through the libraries' parameter tables. A copy
+  // (UnitParameter::copy_of) must equal what it copies: std::invalid_argument otherwise, and for
+  // a name the system does not have. Not validated.
+  static Scenario of(std::span<const Setting> settings, double communication_step, double contact_step);
   // The paper's parameter triple (Sec. 6): theta_h in degrees, K_h, V_h in m/s.
   static Scenario paper(double tracking_angle_deg, double speed_ratio, double approach_speed);
 
   // Geometry that more than one unit needs (tip and target radii, base size) is owned by the
   // plant parameters; this copies it into the contact and controller parameters.
   void propagate_geometry();
-  contact::BaseGeometry base_geometry() const { return {plant.base.width, plant.base.depth}; }
+  const contact::BaseGeometry& base_geometry() const { return base; }
   void validate() const;  // every part's validate(), plus the step; throws std::invalid_argument
   plant::PlantState initial_state() const { return plant::initial_state(plant, initial); }
 };
+
+// A value for every unit parameter, read off `scenario` through the parameter tables.
+[[nodiscard]] Settings settings_of(const Scenario& scenario);
 
 }  // namespace dualcap::direct

@@ -1,16 +1,14 @@
 // The names under which a case or a sweep sets a parameter (--set NAME=VALUE, grid files,
-// Monte Carlo distributions), declared once in one table: name, unit, kind, description and
-// how to read and write it on a RunSpec. Everything else (parsing, the listing, the errors,
-// the sweep columns, the FMU engine's start values) is derived from the table.
-//
-// The names are the capture system's own (component.variable, as `dualcap info build/capture.ssp`
-// and the .ssd show them), in the FMU's unit, plus:
-//  - run-level names (run.*): the communication step, the end time and the outcome thresholds;
-//  - aliases: convenience names that set several system variables at once (V_h, both arms'
-//    links), listed with what they expand to.
-// A physical parameter that two units declare (the robot's geometry in plant and controller,
-// the radii and base size in contact) is one row under the plant's name; the other copies are
-// its mirrors, accepted as names of the same row and always set together.
+// Monte Carlo distributions): name, unit, kind, description and how to read and write it on a
+// RunSpec. Everything else (parsing, the listing, the errors, the sweep columns) is derived from
+// the table, and the table from the units' own declarations (src/capture_parameters.cpp):
+//  - one row per unit parameter (direct::unit_parameters(), component.variable as
+//    `dualcap info build/capture.ssp` shows them, in the FMU's unit); a variable that a later
+//    unit declares under the same name (the robot in plant and controller, the radii and the base
+//    size in contact) is a mirror of the first: a name of the same row, always set with it;
+//  - run-level names (run.*): the communication steps, the end time and the outcome thresholds;
+//  - aliases: convenience names that set several rows at once (V_h, both arms' links), listed
+//    with what they expand to.
 #pragma once
 
 #include <functional>
@@ -61,8 +59,8 @@ class ParameterTable {
   [[nodiscard]] std::span<const Parameter> parameters() const noexcept { return parameters_; }
   // By name, or by the name of a mirror (controller.arm1.link3.length is plant.arm1.link3.length).
   [[nodiscard]] const Parameter* find(std::string_view name) const noexcept;
-  // Throws std::invalid_argument "unknown parameter "NAME" (known: a, b, ...)", or for a name of
-  // an earlier release, "parameter "OLD" is now "NEW"".
+  // Throws std::invalid_argument "unknown parameter "NAME" (known: a, b, ...)", or for a name
+  // that ends just one row's name after its component (or its group), "did you mean ...?".
   [[nodiscard]] const Parameter& at(std::string_view name) const;
   // One line per parameter: name, unit, kind, the value in `defaults`, description; mirrors and
   // alias expansions on a line of their own below.
