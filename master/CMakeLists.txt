@@ -1,53 +1,8 @@
-# The master: a real FMI 2.0 co-simulation importer and the CLI `dualcap`.
-#   fmi/        archive unpacking, private temporary directory, dlopen, fmi2 calls (Instance)
-#   io/         result files written atomically, paths removed at signal time
-#   model/      modelDescription.xml -> typed model
-#   input/      --set start values, --input tables
-#   observer/   observers: CSV writer, in-memory recorder
-#   algorithm/  communication grid and the run loop over a Simulation
-#   simulation/ a single FMU as a Simulation
-#   ssp/        SystemStructure.ssd / .ssv / .ssp -> typed system structure
-#   system/     a system checked against its FMUs, its stepping order, SystemSimulation;
-#               system/capture/ is the capture system's description, packed into capture.ssp
+# The master: the FMI 2.0 importer and, on top of it, the capture application and the CLI `dualcap`.
+#   importer/   the generic FMI 2.0 / SSP 1.0 importer (library dualcap_master)
+#   system/capture/ is the capture system's description, packed into capture.ssp
 #   cli/        the `dualcap` executable, a thin layer over dualcap_master
-add_library(dualcap_master STATIC
-  fmi/archive.cpp
-  fmi/errors.cpp
-  fmi/fmi2_functions.cpp
-  fmi/fmu.cpp
-  fmi/instance.cpp
-  fmi/log.cpp
-  fmi/resource_uri.cpp
-  fmi/shared_library.cpp
-  fmi/temp_dir.cpp
-  io/signal_cleanup.cpp
-  io/atomic_file.cpp
-  io/text_out.cpp
-  io/mat_file.cpp
-  model/model_description.cpp
-  model/parse_model_description.cpp
-  model/value_text.cpp
-  input/input_table.cpp
-  input/start_values.cpp
-  observer/csv_writer.cpp
-  observer/mat_writer.cpp
-  observer/recorder.cpp
-  algorithm/communication_grid.cpp
-  algorithm/step_checks.cpp
-  algorithm/run.cpp
-  simulation/single_fmu.cpp
-  ssp/xml_reader.cpp
-  ssp/parse_parameter_set.cpp
-  ssp/parse_system_structure.cpp
-  ssp/system_package.cpp
-  system/dependency_graph.cpp
-  system/stepping_order.cpp
-  system/system.cpp
-  system/system_simulation.cpp
-)
-add_library(dualcap::master ALIAS dualcap_master)
-target_include_directories(dualcap_master PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(dualcap_master PRIVATE libzip::zip tinyxml2::tinyxml2 PkgConfig::MATIO ${CMAKE_DL_LIBS})
+add_subdirectory(importer)
 
 # A subcommand is a file cli/<name>_command.cpp plus one row in cli/command_table.cpp.
 file(GLOB dualcap_cli_commands CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_command.cpp)

@@ -16,11 +16,11 @@ namespace dualcap::fuzz {
 
 using Bytes = std::span<const std::uint8_t>;
 
-void model_description(Bytes data);  // master/model: modelDescription.xml
-void input_csv(Bytes data);          // master/input: --input table against the Feedthrough model
-void start_value(Bytes data);        // master/input: --set NAME=VALUE against the Feedthrough model
-void system_structure(Bytes data);   // master/ssp: SystemStructure.ssd (sources below ssd_base/)
-void parameter_set(Bytes data);      // master/ssp: .ssv
+void model_description(Bytes data);  // master/importer/src/model: modelDescription.xml
+void input_csv(Bytes data);          // master/importer/src/input: --input table against the Feedthrough model
+void start_value(Bytes data);        // master/importer/src/input: --set NAME=VALUE against the Feedthrough model
+void system_structure(Bytes data);   // master/importer/src/ssp: SystemStructure.ssd (sources below ssd_base/)
+void parameter_set(Bytes data);      // master/importer/src/ssp: .ssv
 
 struct Harness {
   std::string_view name;  // also the corpus folder: tests/fuzz/corpus/<name>/

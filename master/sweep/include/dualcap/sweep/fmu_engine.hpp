@@ -1,5 +1,5 @@
 // The FMU engine: the three FMUs (DualArmPlant, ImpactContact, CaptureController) through the
-// master's system (master/system: SSP system, Gauss-Seidel stepping), the path an external user
+// master's system (master/importer/src/system: SSP system, Gauss-Seidel stepping), the path an external user
 // takes. Each engine loads its own copy of the system (its own unpacked FMUs); each run makes
 // fresh instances with every parameter of the RunSpec as a start value.
 //
