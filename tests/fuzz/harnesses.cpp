@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "dualcap/master/fmi/errors.hpp"
+#include "dualcap/master/errors.hpp"
 #include "dualcap/master/input/input_table.hpp"
 #include "dualcap/master/input/start_values.hpp"
 #include "dualcap/master/model/parse_model_description.hpp"

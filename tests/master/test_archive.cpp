@@ -4,8 +4,8 @@
 
 #include <string>
 
+#include "dualcap/master/errors.hpp"
 #include "dualcap/master/fmi/archive.hpp"
-#include "dualcap/master/fmi/errors.hpp"
 #include "support/expect_error.hpp"
 #include "support/scratch_dir.hpp"
 #include "support/zip_builder.hpp"

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "dualcap/master/fmi/errors.hpp"
+#include "dualcap/master/errors.hpp"
 #include "dualcap/master/fmi/fmu.hpp"
 #include "dualcap/master/fmi/instance.hpp"
 #include "support/expect_error.hpp"

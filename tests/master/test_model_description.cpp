@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "dualcap/master/fmi/errors.hpp"
+#include "dualcap/master/errors.hpp"
 #include "dualcap/master/model/parse_model_description.hpp"
 #include "support/expect_error.hpp"
 #include "support/paths.hpp"

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "dualcap/master/fmi/errors.hpp"
+#include "dualcap/master/errors.hpp"
 #include "dualcap/master/ssp/parse_system_structure.hpp"
 #include "support/expect_error.hpp"
 #include "support/system_files.hpp"

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "dualcap/master/fmi/errors.hpp"
+#include "dualcap/master/errors.hpp"
 #include "dualcap/master/ssp/system_package.hpp"
 #include "dualcap/master/system/system.hpp"
 #include "support/expect_error.hpp"

@@ -12,7 +12,7 @@
 #include <system_error>
 #include <vector>
 
-#include "dualcap/master/fmi/errors.hpp"
+#include "dualcap/master/errors.hpp"
 #include "dualcap/master/model/value_text.hpp"
 
 namespace dualcap::master {

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "dualcap/master/fmi/errors.hpp"
+#include "dualcap/master/errors.hpp"
 #include "dualcap/master/fmi/shared_library.hpp"
 
 namespace dualcap::master {

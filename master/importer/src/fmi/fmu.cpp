@@ -3,7 +3,7 @@
 #include <string_view>
 #include <utility>
 
-#include "dualcap/master/fmi/errors.hpp"
+#include "dualcap/master/errors.hpp"
 #include "dualcap/master/fmi/resource_uri.hpp"
 #include "dualcap/master/model/parse_model_description.hpp"
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <utility>
 
-#include "dualcap/master/fmi/errors.hpp"
+#include "dualcap/master/errors.hpp"
 
 namespace dualcap::master {
 

@@ -13,7 +13,7 @@
 #include <string>
 #include <utility>
 
-#include "dualcap/master/fmi/errors.hpp"
+#include "dualcap/master/errors.hpp"
 #include "dualcap/master/model/value_text.hpp"
 
 namespace dualcap::master::model {

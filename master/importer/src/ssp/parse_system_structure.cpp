@@ -6,8 +6,8 @@
 #include <sstream>
 #include <string>
 
+#include "dualcap/master/errors.hpp"
 #include "dualcap/master/fmi/archive.hpp"
-#include "dualcap/master/fmi/errors.hpp"
 #include "dualcap/master/model/value_text.hpp"
 #include "dualcap/master/ssp/parse_system_structure.hpp"
 #include "xml_reader.hpp"

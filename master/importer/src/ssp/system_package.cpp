@@ -1,6 +1,6 @@
 #include "dualcap/master/ssp/system_package.hpp"
 
-#include "dualcap/master/fmi/errors.hpp"
+#include "dualcap/master/errors.hpp"
 #include "dualcap/master/ssp/parse_system_structure.hpp"
 
 namespace dualcap::master::ssp {

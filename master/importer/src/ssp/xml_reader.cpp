@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <string>
 
-#include "dualcap/master/fmi/errors.hpp"
+#include "dualcap/master/errors.hpp"
 #include "dualcap/master/model/value_text.hpp"
 
 namespace dualcap::master::ssp {

@@ -5,7 +5,7 @@
 #include <string>
 #include <utility>
 
-#include "dualcap/master/fmi/errors.hpp"
+#include "dualcap/master/errors.hpp"
 #include "dualcap/master/system/dependency_graph.hpp"
 
 namespace dualcap::master {

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <utility>
 
-#include "dualcap/master/fmi/errors.hpp"
+#include "dualcap/master/errors.hpp"
 #include "dualcap/master/input/setting_error.hpp"
 #include "dualcap/master/model/value_text.hpp"
 

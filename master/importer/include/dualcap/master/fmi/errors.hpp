@@ -1,20 +1,14 @@
-// The errors of the importer. Bad user-supplied values (a --set, an input CSV, a step size) are
-// std::invalid_argument, as everywhere in dualcap; these are the FMU's and the archive's.
+// The errors of fmi2 calls. LoadError, which loading an FMU throws as model/, ssp/ and system/
+// do, is in dualcap/master/errors.hpp (included here, so that a user of fmi/ has both).
 #pragma once
 
 #include <stdexcept>
 #include <string>
 
+#include "dualcap/master/errors.hpp"
 #include "dualcap/master/fmi/fmi2_abi.hpp"
 
 namespace dualcap::master {
-
-// The FMU cannot be used: unsafe or corrupt archive, invalid modelDescription.xml, missing
-// binary or symbols, refused instantiation.
-class LoadError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 // An fmi2 function returned fmi2Error, fmi2Fatal or fmi2Pending (or fmi2Warning where the
 // caller asked for strictness). what() names the instance, the function, the status and the
