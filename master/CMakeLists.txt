@@ -1,6 +1,6 @@
 # The master: the FMI 2.0 importer and, on top of it, the capture application and the CLI `dualcap`.
 #   importer/   the generic FMI 2.0 / SSP 1.0 importer (library dualcap_master)
-#   system/capture/ is the capture system's description, packed into capture.ssp
+#   capture/    the capture application: its system (packed into capture.ssp), cases, sweeps, figures
 #   cli/        the `dualcap` executable, a thin layer over dualcap_master
 add_subdirectory(importer)
 
@@ -20,9 +20,4 @@ target_compile_definitions(dualcap PRIVATE DUALCAP_VERSION="${PROJECT_VERSION}")
 # the files compile in batches (CMAKE_UNITY_BUILD, the default) like every other target.
 set_target_properties(dualcap PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
-add_subdirectory(system/capture)  # build/capture.ssp: the capture system with its three FMUs
-
-add_subdirectory(direct)    # the physics libraries coupled in-process (baseline, quick runs)
-add_subdirectory(scenario)  # the paper's cases, outcome rules, run summaries
-add_subdirectory(sweep)     # cases, sweeps, shards and figures (dualcap case / sweep / merge)
-add_subdirectory(reproduction)  # REPRODUCTION.md: the paper's statements against our sweeps (dualcap reproduce)
+add_subdirectory(capture)   # the capture application: system, cases, sweeps, reproduction, figures

@@ -1,5 +1,5 @@
 // dualcap reproduce: the paper's grid under Table 2 as printed and under each variant that tests
-// a plausible cause of a difference (master/reproduction), Cases 1-3 with their figures, the
+// a plausible cause of a difference (master/capture/reproduction), Cases 1-3 with their figures, the
 // outcome maps, and DIR/REPRODUCTION.md comparing every statement of the paper with our results.
 #include <signal.h>
 #include <unistd.h>

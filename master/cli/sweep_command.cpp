@@ -50,7 +50,7 @@ constexpr CommandSyntax kSweepSyntax{
     "finishes, sorted by run id at the end), DIR/sweep.json (what was swept) and, for a sweep\n"
     "over theta_h x K_h x V_h, the outcome maps. Default: the paper's grid (Sec. 6.2), theta_h =\n"
     "90..45 deg step 5, K_h = 1..21 step 2, V_h = 0.05..0.30 m/s step 0.05: 660 runs.\n"
-    "Grid and distribution files: master/sweep/README.md. SIGINT/SIGTERM/SIGHUP/SIGPIPE: no new\n"
+    "Grid and distribution files: master/capture/sweep/README.md. SIGINT/SIGTERM/SIGHUP/SIGPIPE: no new\n"
     "run starts, the finished runs stay in sweep.csv (--resume continues), exit status 128 + the\n"
     "signal (130/143/129/141).",
     kSweepFlags};

@@ -5,7 +5,7 @@ dualcap_add_test(test_reproduction
   SOURCES test_statements.cpp test_sweep_results.cpp test_variants.cpp test_report.cpp ${sweep_support}/support.cpp
   LIBS dualcap::reproduction)
 target_include_directories(test_reproduction PRIVATE ${sweep_support})
-target_compile_definitions(test_reproduction PRIVATE DUALCAP_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/master/sweep/examples")
+target_compile_definitions(test_reproduction PRIVATE DUALCAP_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/master/capture/sweep/examples")
 
 dualcap_add_test(test_reproduce_cli COST 100 SOURCES test_reproduce_cli.cpp ${sweep_support}/support.cpp LIBS dualcap::reproduction)
 target_include_directories(test_reproduce_cli PRIVATE ${sweep_support})

@@ -31,10 +31,10 @@ target_compile_definitions(system_tests PRIVATE
   TEST_FMU_SOURCE_DIR="${master_tests_dir}/test_fmus"
   TEST_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/scratch"
   CAPTURE_SSP="${CMAKE_BINARY_DIR}/capture.ssp"
-  CAPTURE_SOURCE_DIR="${PROJECT_SOURCE_DIR}/master/system/capture")
+  CAPTURE_SOURCE_DIR="${PROJECT_SOURCE_DIR}/master/capture/system")
 
 # The capture system's description and parameter sets are valid SSP 1.0.
-set(capture ${PROJECT_SOURCE_DIR}/master/system/capture)
+set(capture ${PROJECT_SOURCE_DIR}/master/capture/system)
 dualcap_add_schema_test(system.capture_ssd_validates_against_ssp1_schema
   SCHEMA ssp1/SystemStructureDescription.xsd LABELS system_tests
   FILES ${capture}/SystemStructure.ssd)

@@ -1,5 +1,5 @@
 // The capture system from build/capture.ssp: its stepping order, the command of the issue's
-// "done when", and its trajectory against the in-process engine (master/direct) in the same loop, which
+// "done when", and its trajectory against the in-process engine (master/capture/direct) in the same loop, which
 // couples the same libraries with the same sample-and-hold and the same order. Skipped until
 // the three FMUs and the archive are built (target capture_ssp).
 #include <gtest/gtest.h>

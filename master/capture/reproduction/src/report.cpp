@@ -276,7 +276,7 @@ std::string reproduction_report(const ReportContext& context, const std::vector<
          ". Paths are relative to the output directory. Outcome rules: README \"Outcome rules\" (docs/MODEL.md §5): green capture, red base collision, orange "
          "escape (an arm singular or unable to reach its confluence point, the target out of reach, or nothing decided by the end time). Verdicts: ✓ "
          "reproduced, ~ partly, ✗ not reproduced, – not evaluated; the rule behind each verdict is written beside "
-         "its statement in `master/reproduction/src/statements.cpp`.\n\n";
+         "its statement in `master/capture/reproduction/src/statements.cpp`.\n\n";
   if (results.empty()) return out + "No sweep was run.\n";
   default_reading(out);
   out += "## The score: every reading against the paper's statements\n\n";

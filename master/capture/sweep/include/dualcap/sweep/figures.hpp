@@ -1,4 +1,4 @@
-// The figure scripts (master/figures/*.py, matplotlib) run after a case or a sweep. The
+// The figure scripts (master/capture/figures/*.py, matplotlib) run after a case or a sweep. The
 // interpreter is $DUALCAP_PYTHON, else /usr/bin/python3 (Debian's, with python3-matplotlib: the
 // PATH python3 may be another one); the scripts are found in $DUALCAP_FIGURES_DIR, else in the
 // source tree this binary was built from.

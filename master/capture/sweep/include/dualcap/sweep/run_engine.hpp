@@ -58,7 +58,7 @@ class RunEngine {
 };
 
 enum class EngineKind {
-  direct,  // plant, contact and controller libraries coupled in-process (master/direct)
+  direct,  // plant, contact and controller libraries coupled in-process (master/capture/direct)
   fmu,     // the three FMUs through the master's system (the path an external user takes)
 };
 

@@ -2,14 +2,14 @@
 # The 660-run sweep (or any other: pass grid/Monte Carlo options after the script name) as a
 # Slurm job array, one shard per task. Submit, then merge when every task has finished:
 #
-#   jobid=$(sbatch --parsable master/sweep/examples/slurm_sweep.sh)
+#   jobid=$(sbatch --parsable master/capture/sweep/examples/slurm_sweep.sh)
 #   sbatch --dependency=afterok:$jobid --wrap "build/dualcap merge sweep-run/sweep.csv sweep-run/shard-*/sweep.csv"
 #
 # A task that is killed or requeued continues where it stopped (--resume), and the merge refuses
 # duplicate or missing runs. Task K of an array 1-N runs shard K/N. To run some tasks again (one
 # that failed or ran out of time), say how many shards there are:
 #
-#   SHARDS=8 sbatch --array=3,5 master/sweep/examples/slurm_sweep.sh
+#   SHARDS=8 sbatch --array=3,5 master/capture/sweep/examples/slurm_sweep.sh
 #
 # build/dualcap, sweep-run/ and the logs are relative to the folder sbatch is run in; DUALCAP=...
 # and OUT=... before sbatch change the first two (sbatch passes the environment on).

@@ -35,7 +35,7 @@ struct Variant {
 
 // The start's uncertainty of the probability maps: the target's x offset 8-12 mm towards hand 2
 // (the default reading's 10 mm, one hand first, its size uncertain), y within +-1 mm and its spin
-// within +-5 % of 3 rad/s (as master/sweep/examples/start_uncertainty.dist).
+// within +-5 % of 3 rad/s (as master/capture/sweep/examples/start_uncertainty.dist).
 [[nodiscard]] std::vector<sweep::Distribution> start_uncertainty();
 // The same in words, for the report ("plant.init.target.dx uniform in [0.008, 0.012], ...").
 [[nodiscard]] std::string start_uncertainty_description();
