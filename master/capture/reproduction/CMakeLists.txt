@@ -9,6 +9,3 @@ add_library(dualcap_reproduction STATIC
 add_library(dualcap::reproduction ALIAS dualcap_reproduction)
 target_include_directories(dualcap_reproduction PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(dualcap_reproduction PUBLIC dualcap::sweep)
-
-# dualcap reproduce (cli/reproduce_command.cpp) uses this library.
-target_link_libraries(dualcap PRIVATE dualcap::reproduction)

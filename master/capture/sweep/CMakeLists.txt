@@ -34,6 +34,3 @@ target_compile_definitions(dualcap_sweep PRIVATE
   DUALCAP_CAPTURE_SYSTEM="${CMAKE_BINARY_DIR}/capture/SystemStructure.ssd")
 # Whatever links the FMU engine needs the FMUs and the staged system built.
 add_dependencies(dualcap_sweep capture_ssp)
-
-# The case, sweep and merge subcommands (cli/*_command.cpp, globbed into `dualcap`) use this library.
-target_link_libraries(dualcap PRIVATE dualcap::sweep)
