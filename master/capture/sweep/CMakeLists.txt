@@ -17,6 +17,9 @@ add_library(dualcap_sweep STATIC
   src/sweep_table.cpp
   src/row_check.cpp
   src/progress.cpp
+  src/resume_check.cpp
+  src/row_appender.cpp
+  src/worker_pool.cpp
   src/sweep_runner.cpp
   src/case_run.cpp
   src/merge.cpp
