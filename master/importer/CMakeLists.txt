@@ -1,6 +1,5 @@
 # The generic FMI 2.0 co-simulation and SSP 1.0 importer: it runs FMUs we did not write as well
-# as ours, and knows nothing of the capture system. Headers in include/dualcap/master/<area>/,
-# sources in src/<area>/:
+# as ours. Headers in include/dualcap/master/<area>/, sources in src/<area>/:
 #   fmi/        archive unpacking, private temporary directory, dlopen, fmi2 calls (Instance)
 #   io/         result files written atomically, paths removed at signal time
 #   model/      modelDescription.xml -> typed model
