@@ -1,6 +1,7 @@
 dualcap_add_test(contact_tests
   SOURCES
     test_contact_parameters.cpp
+    test_parameter_fields.cpp
     test_tip_contact.cpp
     test_impact.cpp
     test_base_proximity.cpp

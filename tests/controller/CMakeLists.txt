@@ -1,6 +1,6 @@
 # The control laws alone: no robot model needed.
 dualcap_add_test(controller_law_tests
-  SOURCES test_path_tracking.cpp test_capture_sequence.cpp test_parameters.cpp
+  SOURCES test_path_tracking.cpp test_capture_sequence.cpp test_parameters.cpp test_parameter_fields.cpp
           slope_form_reference.cpp
   LIBS dualcap::controller)
 

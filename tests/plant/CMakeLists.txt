@@ -1,6 +1,6 @@
 # Kinematics and dynamics of the robot model against independent computations.
 dualcap_add_test(plant_model_tests
-  SOURCES test_parameters.cpp test_kinematics.cpp test_dynamics.cpp
+  SOURCES test_parameters.cpp test_parameter_fields.cpp test_kinematics.cpp test_dynamics.cpp
           test_generalized_jacobian.cpp test_initial_state.cpp reference_kinematics.cpp
   LIBS dualcap::plant)
 

@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "dualcap/scenario/outcome.hpp"
-#include "dualcap/scenario/run_summary.hpp"
+#include "dualcap/scenario/outcome_monitor.hpp"
+#include "dualcap/scenario/run_summarizer.hpp"
 
 using namespace dualcap;
 using namespace dualcap::scenario;

@@ -16,3 +16,7 @@ dualcap_add_test(test_sweep_allocation SOURCES test_allocation.cpp support.cpp L
 # test_allocation.cpp replaces the global operator new: in a unity build it is compiled on its own (GCC
 # would see the counting new and the library's delete in one file and warn of a mismatch).
 set_source_files_properties(test_allocation.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+
+# Reads the source tree: which headers the sweep and reproduction files reach.
+dualcap_add_test(test_sweep_layering SOURCES test_layering.cpp)
+target_compile_definitions(test_sweep_layering PRIVATE DUALCAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

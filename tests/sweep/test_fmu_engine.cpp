@@ -19,11 +19,9 @@ namespace {
 
 class Record final : public RunObserver {
  public:
-  void on_point(const scenario::RunSignals& s, const TrajectoryRow& r) override {
-    signals.push_back(s);
+  void on_point(const TrajectoryRow& r) override {
     rows.push_back(r);
   }
-  std::vector<scenario::RunSignals> signals;
   std::vector<TrajectoryRow> rows;
 };
 
@@ -51,7 +49,7 @@ scenario::RunSummary expect_engines_agree(const RunSpec& spec) {
     EXPECT_EQ(x.time, y.time);
     EXPECT_EQ(x.in_contact, y.in_contact) << "t = " << x.time;
     EXPECT_EQ(x.phase, y.phase) << "t = " << x.time;
-    differing += x.state.q != y.state.q || x.state.qdot != y.state.qdot || x.normal_force != y.normal_force ||
+    differing += x.q != y.q || x.qdot != y.qdot || x.normal_force != y.normal_force ||
                  x.joints[0][3] != y.joints[0][3];
   }
   EXPECT_EQ(differing, 0u) << "points whose state, forces or tip differ";
@@ -111,7 +109,7 @@ TEST(FmuEngine, AgreesWithTheInProcessEngineWhenStepsAreRefinedInContact) {
   spec.contact_step = 0.0;
   Record coarse;
   (void)DirectEngine().run(spec, &coarse);
-  EXPECT_NE(coarse.signals.back().target_spin, refined.final_target_spin);  // the refinement acted
+  EXPECT_NE(coarse.rows.back().qdot[11], refined.final_target_spin);  // target omega  // the refinement acted
 }
 
 TEST(FmuEngine, RefusesWhatTheFmusDoNotOffer) {

@@ -138,12 +138,27 @@ TEST(ParameterTable, ValuesOfTheWrongKindAreRefusedNamingParameterAndValue) {
   EXPECT_EQ(parse_assignment("contact.contact.stiffness = 1.5e3").value, 1500.0);
 }
 
-TEST(ParameterTable, OutOfRangeValuesPassTheTableAndAreRefusedByTheScenario) {
-  // The table checks kinds; ranges are the units' own validate(), naming the field and value.
-  const RunSpec spec = with({"contact.contact.stiffness=-1"});
-  const std::string message = error_of([&] { spec.validate(); });
-  EXPECT_NE(message.find("stiffness"), std::string::npos) << message;
-  EXPECT_NE(message.find("-1"), std::string::npos) << message;
+TEST(ParameterTable, OutOfRangeValuesPassTheTableAndAreRefusedByTheUnitsChecksUnderTheirName) {
+  // The table checks kinds; ranges are the units' own validate(), whose refusal is named by the
+  // parameter (the library's own spelling of the field is the table row's library_field).
+  EXPECT_EQ(error_of([] { with({"contact.contact.stiffness=-1"}).validate(); }),
+            "contact.contact.stiffness must be finite and >= 0 (got -1)");
+  EXPECT_EQ(error_of([] { with({"controller.capture.squeeze_speed=-0.5"}).validate(); }),
+            "controller.capture.squeeze_speed must be finite and >= 0 (got -0.5)");
+  EXPECT_EQ(error_of([] { with({"plant.arm2.link3.mass=0"}).validate(); }),
+            "plant.arm2.link3.mass must be finite and > 0 (got 0)");
+  EXPECT_EQ(error_of([] { with({"plant.init.target.omega=inf"}).validate(); }).substr(0, 24),
+            "plant.init.target.omega:");  // the table refuses what is not finite before the units
+}
+
+TEST(ParameterTable, ACopyThatDiffersFromWhatItCopiesIsRefusedInProcess) {
+  // The FMUs would each take their own value; the in-process engine keeps one.
+  RunSpec spec;
+  for (direct::Setting& s : spec.settings) {
+    if (s.name == "contact.tip.radius") s.value = 0.08;
+  }
+  EXPECT_EQ(error_of([&] { (void)support::scenario_of(spec); }),
+            "contact.tip.radius = 0.08 differs from plant.tip.radius = 0.1: the units share one value of it");
 }
 
 TEST(ParameterTable, ListingShowsEveryNameWithItsDefault) {

@@ -3,10 +3,16 @@
 // in its unit, and every listed name goes through a one-run sweep on both engines alike.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
+#include <optional>
+#include <type_traits>
+#include <variant>
+#include <vector>
 #include <set>
 #include <string>
 
+#include "dualcap/direct/unit_parameters.hpp"
 #include "dualcap/master/ssp/system_package.hpp"
 #include "dualcap/master/system/system.hpp"
 #include "dualcap/sweep/direct_engine.hpp"
@@ -52,6 +58,41 @@ TEST(SystemNames, EveryParameterOfTheUnitsHasARow) {
     if (p.scope == Scope::system) writes += p.writes.size();
   }
   EXPECT_EQ(writes, written.size());
+}
+
+// The list the sweeps and the in-process engine use (direct::unit_parameters(), read off the
+// libraries' tables) is what the FMUs declare, in order: names, kinds, units, starts and bounds.
+TEST(SystemNames, TheUnitParametersAreWhatTheFmusDeclare) {
+  std::vector<const direct::UnitParameter*> expected;
+  for (const direct::UnitParameter& p : direct::unit_parameters()) expected.push_back(&p);
+  std::size_t i = 0;
+  for (const master::SystemComponent& c : capture_system().system.components()) {
+    for (const auto& v : c.model().variables) {
+      if (v.causality != master::model::Causality::Parameter) continue;
+      ASSERT_LT(i, expected.size()) << c.name << "." << v.name << " is not a unit parameter";
+      const direct::UnitParameter& p = *expected[i++];
+      EXPECT_EQ(c.name + "." + v.name, p.name);
+      EXPECT_EQ(v.unit, p.unit) << p.name;
+      EXPECT_EQ(v.description, p.description) << p.name;
+      const auto type = p.kind == direct::ParameterKind::real      ? master::model::VariableType::Real
+                        : p.kind == direct::ParameterKind::integer ? master::model::VariableType::Integer
+                                                                   : master::model::VariableType::Boolean;
+      EXPECT_EQ(v.type, type) << p.name;
+      ASSERT_TRUE(v.start.has_value()) << p.name;
+      const double start = std::visit(
+          [](const auto& x) -> double {
+            if constexpr (std::is_arithmetic_v<std::decay_t<decltype(x)>>) return static_cast<double>(x);
+            return std::nan("");
+          },
+          *v.start);
+      EXPECT_EQ(start, p.start) << p.name;
+      if (p.kind != direct::ParameterKind::boolean) {  // an FMI Boolean has no bounds
+        EXPECT_EQ(v.min, std::isfinite(p.min) ? std::optional<double>(p.min) : std::nullopt) << p.name;
+        EXPECT_EQ(v.max, std::isfinite(p.max) ? std::optional<double>(p.max) : std::nullopt) << p.name;
+      }
+    }
+  }
+  EXPECT_EQ(i, expected.size()) << "unit parameters the FMUs do not declare";
 }
 
 TEST(SystemNames, EverySystemRowIsAVariableInItsUnit) {

@@ -35,8 +35,8 @@ std::map<std::string, std::vector<double>> read_columns(const std::filesystem::p
 
 class Collect final : public RunObserver {
  public:
-  void on_point(const scenario::RunSignals& s, const TrajectoryRow&) override {
-    max_force = std::max({max_force, s.normal_force[0], s.normal_force[1]});
+  void on_point(const TrajectoryRow& row) override {
+    max_force = std::max({max_force, row.normal_force[0], row.normal_force[1]});
     ++points;
   }
   double max_force = 0.0;

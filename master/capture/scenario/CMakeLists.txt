@@ -3,6 +3,7 @@ add_library(dualcap_scenario STATIC
   src/outcome.cpp
   src/run_summary.cpp
   src/capture_run.cpp
+  src/trajectory_points.cpp
   src/direct_run.cpp
   src/paper_cases.cpp
   src/coupling_accuracy.cpp

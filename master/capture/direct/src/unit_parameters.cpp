@@ -11,6 +11,7 @@
 #include "dualcap/controller/parameter_fields.hpp"
 #include "dualcap/direct/scenario.hpp"
 #include "dualcap/field_error.hpp"
+#include "dualcap/master/model/value_text.hpp"
 #include "dualcap/plant/parameter_fields.hpp"
 
 namespace dualcap::direct {
@@ -147,8 +148,8 @@ Scenario Scenario::of(std::span<const Setting> settings, double communication_st
     const Binding& b = rows[*find_unit_parameter(copy->name)];
     const double original = rows[*find_unit_parameter(b.parameter.copy_of)].get(s);
     if (copy->value != original) {
-      throw std::invalid_argument(std::string(copy->name) + " = " + std::to_string(copy->value) + " differs from " +
-                                  b.parameter.copy_of + " = " + std::to_string(original) +
+      throw std::invalid_argument(std::string(copy->name) + " = " + master::model::to_text(copy->value) + " differs from " +
+                                  b.parameter.copy_of + " = " + master::model::to_text(original) +
                                   ": the units share one value of it");
     }
   }

@@ -1,4 +1,4 @@
-#include "dualcap/scenario/outcome.hpp"
+#include "dualcap/scenario/outcome_monitor.hpp"
 
 #include <cmath>
 #include <cstdio>

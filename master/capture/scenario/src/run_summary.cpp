@@ -1,4 +1,4 @@
-#include "dualcap/scenario/run_summary.hpp"
+#include "dualcap/scenario/run_summarizer.hpp"
 
 #include <algorithm>
 #include <cstdio>

@@ -2,10 +2,10 @@
 // own declarations, direct::unit_parameters()), its copies in other units as its mirrors; the
 // run's own settings; and the aliases.
 #include <cmath>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "dualcap/field_error.hpp"
 #include "dualcap/master/model/value_text.hpp"
 #include "dualcap/sweep/parameter_table.hpp"
 
@@ -26,7 +26,7 @@ void check_declared_bounds(const direct::UnitParameter& p, double v) {
   if (p.kind != direct::ParameterKind::real && (v < p.min || v > p.max)) {
     std::string range = master::model::to_text(p.min) + " .. ";
     range += std::isfinite(p.max) ? master::model::to_text(p.max) : std::string("any");
-    throw FieldError(p.name, "in " + range, v);
+    throw std::invalid_argument(p.name + " must be in " + range + " (got " + master::model::to_text(v) + ")");
   }
 }
 

@@ -9,7 +9,7 @@ scenario::RunSummary DirectEngine::run(const RunSpec& spec, RunObserver* observe
   spec.validate();
   // The libraries' structs set from the names, through the tables the FMUs declare from.
   const direct::Scenario scenario = direct::Scenario::of(spec.settings, spec.communication_step, spec.contact_step);
-  return scenario::run_direct(scenario, spec.options, trajectory_points(scenario.plant, observer));
+  return scenario::run_direct(scenario, spec.options, scenario::trajectory_points(scenario.plant, observer));
 }
 
 }  // namespace dualcap::sweep

@@ -77,7 +77,7 @@ scenario::RunSummary FmuEngine::run(const RunSpec& spec, RunObserver* observer) 
   }
   master::SystemSimulation simulation(system, std::move(setup));
   return scenario::run_capture(simulation, spec.options, scenario::OutcomeModel::of(s.plant, s.control.grasp),
-                               s.communication_step, trajectory_points(s.plant, observer));
+                               s.communication_step, scenario::trajectory_points(s.plant, observer));
 }
 
 }  // namespace dualcap::sweep

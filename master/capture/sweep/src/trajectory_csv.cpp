@@ -11,8 +11,6 @@
 namespace dualcap::sweep {
 namespace {
 
-namespace ix = plant::index;
-
 constexpr std::array<const char*, 12> kPositions{
     "base.x", "base.y", "base.theta", "arm1.q1", "arm1.q2", "arm1.q3",
     "arm2.q1", "arm2.q2", "arm2.q3", "target.x", "target.y", "target.theta"};
@@ -31,25 +29,25 @@ constexpr const char* kCorners[4][2]{{"base.corner1.x", "base.corner1.y"}, {"bas
 template <class Visit>
 void for_each_column(const TrajectoryRow& row, Visit&& visit) {
   visit("time", row.time);
-  static_assert(kPositions.size() == plant::kPlantDof);
-  for (int i = 0; i < plant::kPlantDof; ++i) visit(kPositions[i], row.state.q[i]);
-  for (int i = 0; i < plant::kPlantDof; ++i) visit(kRates[i], row.state.qdot[i]);
-  for (int k = 0; k < plant::kArms; ++k) {
-    for (int p = 0; p < plant::kLinksPerArm + 1; ++p) {
-      visit(kJoints[k][p][0], row.joints[k][p].x());
-      visit(kJoints[k][p][1], row.joints[k][p].y());
+  static_assert(kPositions.size() == TrajectoryRow::kCoordinates);
+  for (int i = 0; i < TrajectoryRow::kCoordinates; ++i) visit(kPositions[i], row.q[i]);
+  for (int i = 0; i < TrajectoryRow::kCoordinates; ++i) visit(kRates[i], row.qdot[i]);
+  for (int k = 0; k < TrajectoryRow::kArms; ++k) {
+    for (int p = 0; p < TrajectoryRow::kArmPoints; ++p) {
+      visit(kJoints[k][p][0], row.joints[k][p].x);
+      visit(kJoints[k][p][1], row.joints[k][p].y);
     }
   }
   for (int c = 0; c < 4; ++c) {
-    visit(kCorners[c][0], row.base_corners[c].x());
-    visit(kCorners[c][1], row.base_corners[c].y());
+    visit(kCorners[c][0], row.base_corners[c].x);
+    visit(kCorners[c][1], row.base_corners[c].y);
   }
   visit("contact1", row.in_contact[0] ? 1.0 : 0.0);
   visit("contact2", row.in_contact[1] ? 1.0 : 0.0);
   visit("normal_force1", row.normal_force[0]);
   visit("normal_force2", row.normal_force[1]);
   visit("base_distance", row.base_distance);
-  visit("phase", static_cast<double>(static_cast<int>(row.phase)));
+  visit("phase", static_cast<double>(row.phase));
   visit("impacts1", static_cast<double>(row.impacts[0]));
   visit("impacts2", static_cast<double>(row.impacts[1]));
 }
@@ -115,7 +113,7 @@ void TrajectoryCsv::write(const TrajectoryRow& row) {
   ++rows_;
 }
 
-void TrajectoryCsv::on_point(const scenario::RunSignals&, const TrajectoryRow& row) {
+void TrajectoryCsv::on_point(const TrajectoryRow& row) {
   require_finite(row);
   // Half a microsecond of slack: points lie on an integer tick grid, the interval may not.
   if (rows_ == 0 || row.time >= next_time_ - 5e-7) {

@@ -6,6 +6,7 @@
 
 #include <array>
 
+#include "dualcap/direct/contact_coupling.hpp"
 #include "dualcap/direct/scenario.hpp"
 
 namespace dualcap::direct {
@@ -18,13 +19,6 @@ struct StepSignals {
   std::array<contact::ContactResult, 2> contacts{};
   double base_distance = 0.0;  // target disc to base rectangle, m
   controller::ControllerOutputs control;
-};
-
-// How the contact forces reach the plant.
-enum class ContactCoupling {
-  sampled,     // evaluated at each communication point and held over the step: the co-simulation
-  continuous,  // evaluated inside every right-hand side call: the monolithic reference; the
-               // controller is still sampled at the communication step
 };
 
 class DirectSimulation {

@@ -12,15 +12,11 @@
 #include "dualcap/controller/capture_sequence.hpp"
 #include "dualcap/direct/direct_simulation.hpp"
 #include "dualcap/master/algorithm/simulation.hpp"
-#include "dualcap/scenario/run_summary.hpp"
+#include "dualcap/scenario/run_options.hpp"
+#include "dualcap/scenario/run_summarizer.hpp"
+#include "dualcap/scenario/trajectory_point.hpp"
 
 namespace dualcap::scenario {
-
-struct RunOptions {
-  OutcomeRules rules;
-  bool stop_when_decided = true;  // false: keep simulating to rules.end_time (for figures)
-  direct::ContactCoupling coupling = direct::ContactCoupling::sampled;  // the in-process engine's
-};
 
 // One communication point t_n as the outcome rules judge it: the plant at t_n with what the
 // contact and the controller computed from it.
@@ -67,6 +63,10 @@ class CaptureMonitor final : public master::Observer {
 // The grid of a capture run of `step` up to `end_time`: its last point is judged once the step
 // after it is taken, so the loop runs one step beyond (to the grid point nearest the end time).
 [[nodiscard]] master::RunSettings capture_run_settings(double step, double end_time);
+
+// The point observer that shows each point to `observer` as a TrajectoryRow, the robot drawn by
+// its own kinematics; empty without an observer. Both engines use it.
+[[nodiscard]] PointObserver trajectory_points(const plant::PlantParameters& plant, RunObserver* observer);
 
 // Runs `simulation` (fresh, not initialised) with the outcome rules and returns the summary. The
 // simulation's errors propagate (the monitor has seen the points before them).

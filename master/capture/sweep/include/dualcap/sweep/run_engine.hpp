@@ -14,38 +14,14 @@
 #include <string_view>
 #include <utility>
 
-#include "dualcap/controller/capture_sequence.hpp"
-#include "dualcap/plant/state.hpp"
-#include "dualcap/scenario/capture_run.hpp"
 #include "dualcap/scenario/run_summary.hpp"
+#include "dualcap/scenario/trajectory_point.hpp"
 #include "dualcap/sweep/run_spec.hpp"
 
 namespace dualcap::sweep {
 
-// Enough of one communication point to draw the robot and the target (trajectory.csv).
-struct TrajectoryRow {
-  double time = 0.0;
-  plant::PlantState state;  // base, joints, target: positions and rates
-  // Per arm: shoulder, elbow, wrist, tip-sphere centre.
-  std::array<std::array<Vec2, plant::kLinksPerArm + 1>, plant::kArms> joints{};
-  std::array<Vec2, 4> base_corners{};  // counter-clockwise from the rear left
-  std::array<bool, 2> in_contact{false, false};
-  std::array<double, 2> normal_force{0.0, 0.0};  // N
-  double base_distance = 0.0;                     // m, target disc to base (<= 0 touching)
-  controller::Phase phase = controller::Phase::approach;
-  std::array<int, 2> impacts{0, 0};
-};
-
-class RunObserver {
- public:
-  virtual ~RunObserver() = default;
-  // Every communication point from t = 0 on, before the outcome rules see it. Must not allocate.
-  virtual void on_point(const scenario::RunSignals& signals, const TrajectoryRow& row) = 0;
-};
-
-// The capture run's point observer that shows each point to `observer` as a TrajectoryRow (the
-// robot drawn by its own kinematics); empty without an observer. Both engines use it.
-[[nodiscard]] scenario::PointObserver trajectory_points(const plant::PlantParameters& plant, RunObserver* observer);
+using scenario::RunObserver;
+using scenario::TrajectoryRow;
 
 class RunEngine {
  public:

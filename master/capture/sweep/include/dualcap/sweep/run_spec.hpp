@@ -7,7 +7,7 @@
 #include <string_view>
 
 #include "dualcap/direct/unit_parameters.hpp"
-#include "dualcap/scenario/capture_run.hpp"
+#include "dualcap/scenario/run_options.hpp"
 #include "dualcap/scenario/paper_cases.hpp"
 
 namespace dualcap::sweep {

@@ -31,7 +31,7 @@ class TrajectoryCsv final : public RunObserver {
   // A point with a non-finite value: std::runtime_error naming the column and the time.
   TrajectoryCsv(const std::filesystem::path& file, double output_interval);
 
-  void on_point(const scenario::RunSignals& signals, const TrajectoryRow& row) override;
+  void on_point(const TrajectoryRow& row) override;
   // Writes the last point if it was not yet and closes the file without putting it in place;
   // std::runtime_error on a write error.
   void finish();
