@@ -51,8 +51,8 @@ int accuracy_main(std::span<const std::string_view> words) {
   if (const auto end = args.number("--end")) settings.end_time = *end;
   if (const auto h = args.number("--reference-step")) settings.reference_step = *h;
 
-  const direct::Scenario s =
-      direct::Scenario::paper(c.tracking_angle_deg, c.speed_ratio, c.approach_speed);
+  const direct::Setup s =
+      direct::Setup::paper(c.tracking_angle_deg, c.speed_ratio, c.approach_speed);
   const scenario::CouplingStudy study = scenario::measure_coupling_error(s, settings);
 
   const auto& ref = study.reference;

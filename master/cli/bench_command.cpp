@@ -131,7 +131,7 @@ int bench_main(std::span<const std::string_view> words) {
   print_warnings("bench", warnings);
 
   const scenario::PaperCase c = *scenario::paper_case(3);
-  direct::Scenario base = direct::Scenario::paper(c.tracking_angle_deg, c.speed_ratio, c.approach_speed);
+  direct::Setup base = direct::Setup::paper(c.tracking_angle_deg, c.speed_ratio, c.approach_speed);
   base.communication_step = step;
 
   struct Path {
@@ -139,14 +139,14 @@ int bench_main(std::span<const std::string_view> words) {
     double sim_time;
     std::function<std::int64_t()> run;  // returns communication steps taken
   };
-  auto run_direct_path = [&](const direct::Scenario& s, direct::ContactCoupling coupling, double end) {
+  auto run_direct_path = [&](const direct::Setup& s, direct::ContactCoupling coupling, double end) {
     scenario::RunOptions options;
     options.rules.end_time = end;
     options.stop_when_decided = false;
     options.coupling = coupling;
     return scenario::run_direct(s, options).steps;
   };
-  direct::Scenario reference = base;
+  direct::Setup reference = base;
   reference.integrator = scenario::reference_integrator(reference.integrator, 1e-11);
 
   std::optional<FmuPath> fmu;

@@ -45,7 +45,7 @@ int demo_main(std::span<const std::string_view> words) {
   }
 
   std::set<std::string> warnings;
-  check_step(args.number("--step").value_or(direct::Scenario{}.communication_step), options.rules.end_time, args.has("--force"),
+  check_step(args.number("--step").value_or(direct::Setup{}.communication_step), options.rules.end_time, args.has("--force"),
              warnings, {"--step", "--end"});
   print_warnings("demo", warnings);
 
@@ -53,7 +53,7 @@ int demo_main(std::span<const std::string_view> words) {
               "time [s]", "impacts", "w_t [r/s]", "w_b [r/s]", "paper");
   for (const scenario::PaperCase& c : scenario::kPaperCases) {
     if (only != 0 && c.number != only) continue;
-    direct::Scenario s = direct::Scenario::paper(c.tracking_angle_deg, c.speed_ratio, c.approach_speed);
+    direct::Setup s = direct::Setup::paper(c.tracking_angle_deg, c.speed_ratio, c.approach_speed);
     if (const auto h = args.number("--step")) s.communication_step = *h;
     const scenario::RunSummary r = scenario::run_direct(s, options);
     char params[64];

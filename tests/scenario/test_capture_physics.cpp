@@ -43,7 +43,7 @@ struct Impact {
 };
 
 // Runs until arm `arm`'s first contact has ended and returns it.
-std::optional<Impact> first_impact_of(const direct::Scenario& s, int arm, double until) {
+std::optional<Impact> first_impact_of(const direct::Setup& s, int arm, double until) {
   direct::DirectSimulation sim(s);
   const auto k = static_cast<std::size_t>(arm);
   std::optional<Impact> impact;
@@ -65,8 +65,8 @@ std::optional<Impact> first_impact_of(const direct::Scenario& s, int arm, double
   return std::nullopt;
 }
 
-direct::Scenario target_sent_at_held_hand(double speed) {
-  direct::Scenario s = direct::Scenario::paper(65.0, 7.0, 0.0);  // V_h = 0: the arms start at rest
+direct::Setup target_sent_at_held_hand(double speed) {
+  direct::Setup s = direct::Setup::paper(65.0, 7.0, 0.0);  // V_h = 0: the arms start at rest
   s.initial.target_offset = Vec2::Zero();
   s.initial.target_spin = 0.0;
   s.initial.target_velocity = Vec2(-speed, 0.0);  // towards hand 1
@@ -82,7 +82,7 @@ TEST_P(HeldHand, ReboundsWithTheContactLawsRestitution) {
   // wrist's spring-damper, not the servo, sets the rebound (docs/MODEL.md §4, "Held arms"). The
   // arm's own mass makes the effective mass a little lower than the target's 3.55 kg.
   const double speed = GetParam();
-  const direct::Scenario s = target_sent_at_held_hand(speed);
+  const direct::Setup s = target_sent_at_held_hand(speed);
   const std::optional<Impact> impact = first_impact_of(s, 0, 3.0);
   ASSERT_TRUE(impact.has_value());
   const OneMassImpact law = one_mass_impact(s.plant.target.mass, s.contact, speed);
@@ -97,7 +97,7 @@ TEST_P(HeldHand, ReboundsWithTheContactLawsRestitution) {
 TEST_P(HeldHand, TheRateServoAloneAbsorbsTheTarget) {
   // The earlier reading (hold_stiffness = 0): the same target is absorbed by the yielding arm.
   const double speed = GetParam();
-  direct::Scenario s = target_sent_at_held_hand(speed);
+  direct::Setup s = target_sent_at_held_hand(speed);
   s.control.hold_stiffness = 0.0;
   const std::optional<Impact> impact = first_impact_of(s, 0, 3.0);
   ASSERT_TRUE(impact.has_value());
@@ -111,7 +111,7 @@ TEST(FirstImpact, TheTargetsSpeedGrowsWithVh) {
   // (docs/MODEL.md §4, "Momentum at impact"). The speed handed to the target grows with V_h.
   std::vector<double> speeds;
   for (const double v_h : {0.05, 0.15, 0.3}) {
-    const direct::Scenario s = direct::Scenario::paper(65.0, 7.0, v_h);
+    const direct::Setup s = direct::Setup::paper(65.0, 7.0, v_h);
     const std::optional<Impact> impact = first_impact_of(s, 1, 2.0);
     ASSERT_TRUE(impact.has_value()) << v_h;
     speeds.push_back(impact->target_velocity_out.norm());
@@ -126,7 +126,7 @@ TEST(FirstImpact, AnArmStoppedByItsServoHandsTheTargetMoreMomentumThanOneHeldAtO
   // docs/MODEL.md §4, "Momentum at impact": the stiffness engages once the hand has stopped;
   // engaged at the first contact it stops the hand within about 20 ms and the wrist spring
   // barely compresses.
-  direct::Scenario s = direct::Scenario::paper(65.0, 7.0, 0.25);
+  direct::Setup s = direct::Setup::paper(65.0, 7.0, 0.25);
   const std::optional<Impact> servo = first_impact_of(s, 1, 2.0);
   s.control.hold_engage_speed = 0.0;
   const std::optional<Impact> at_once = first_impact_of(s, 1, 2.0);
@@ -138,7 +138,7 @@ TEST(FirstImpact, AnArmStoppedByItsServoHandsTheTargetMoreMomentumThanOneHeldAtO
 
 TEST(FirstImpact, OneHandTouchesFirstAtEveryVhOfTheGrid) {
   for (const double v_h : {0.05, 0.1, 0.15, 0.2, 0.25, 0.3}) {
-    const direct::Scenario s = direct::Scenario::paper(65.0, 7.0, v_h);
+    const direct::Setup s = direct::Setup::paper(65.0, 7.0, v_h);
     const std::optional<Impact> impact = first_impact_of(s, 1, 2.0);
     ASSERT_TRUE(impact.has_value());
     // Hand 1 has not touched by the end of hand 2's first impact.
@@ -155,7 +155,7 @@ TEST(FirstImpact, OneHandTouchesFirstAtEveryVhOfTheGrid) {
 TEST(RestingTarget, IsApproachedAtVh) {
   // Tracking with the target at rest: Eq. (19) gives zero, so the hand heads for the aim point
   // at V_h, the speed of step (1) (docs/MODEL.md §4).
-  const direct::Scenario s = direct::Scenario::paper(65.0, 7.0, 0.15);
+  const direct::Setup s = direct::Setup::paper(65.0, 7.0, 0.15);
   controller::CaptureController c(s.plant, s.control);
   controller::SequenceState tracking;
   tracking.phase = controller::Phase::tracking;
@@ -170,7 +170,7 @@ TEST(RestingTarget, IsApproachedAtVh) {
   EXPECT_LT(out.hand_velocity_command[1].x(), 0.0) << "towards the target";
   EXPECT_EQ(out.hand_velocity_command[0], Vec2::Zero());
   // The earlier reading holds still.
-  direct::Scenario earlier = s;
+  direct::Setup earlier = s;
   earlier.control.rest_at_approach_speed = false;
   controller::CaptureController e(earlier.plant, earlier.control);
   e.set_sequence_state(tracking);
@@ -185,7 +185,7 @@ struct GraspTrace {
 GraspTrace grasp_from_a_double_touch(controller::GraspFrame frame) {
   // Both hands reach the centred target in the same step (V_h 0.05 m/s): the grasp begins with
   // the target spinning at 3 rad/s.
-  direct::Scenario s = direct::Scenario::paper(65.0, 7.0, 0.05);
+  direct::Setup s = direct::Setup::paper(65.0, 7.0, 0.05);
   s.initial.target_offset = Vec2::Zero();
   s.control.grasp.frame = frame;
   scenario::RunOptions options;
@@ -231,7 +231,7 @@ TEST(Grasp, MovingWithTheTargetEscortsItAway) {
 // up after the capture pressed the tips on until the target slipped out at 14.6 s and arm 1
 // whipped at 13 rad/s).
 TEST(Grasp, OnceItHoldsTheGraspIsKept) {
-  direct::Scenario s = direct::Scenario::paper(65.0, 7.0, 0.25);
+  direct::Setup s = direct::Setup::paper(65.0, 7.0, 0.25);
   scenario::RunOptions options;
   options.rules.end_time = 20.0;
   options.stop_when_decided = false;
@@ -263,7 +263,7 @@ TEST(MirrorSymmetry, SpinningTheTargetTheOtherWayMirrorsEveryRun) {
       for (const double v_h : {0.1, 0.25}) {
         scenario::RunOptions options;
         options.rules.end_time = 4.0;
-        direct::Scenario s = direct::Scenario::paper(theta, k_h, v_h);
+        direct::Setup s = direct::Setup::paper(theta, k_h, v_h);
         const scenario::RunSummary a = scenario::run_direct(s, options);
         s.initial.target_offset.x() = -s.initial.target_offset.x();
         s.initial.target_spin = -s.initial.target_spin;
@@ -286,7 +286,7 @@ TEST(MirrorSymmetry, TheEarlierSenseOfThetaHIsNotSymmetric) {
   for (const double theta : {55.0, 65.0, 80.0}) {
     scenario::RunOptions options;
     options.rules.end_time = 4.0;
-    direct::Scenario s = direct::Scenario::paper(theta, 7.0, 0.25);
+    direct::Setup s = direct::Setup::paper(theta, 7.0, 0.25);
     s.control.tracking.sense = controller::TrackingSense::same_rotation;
     const scenario::RunSummary a = scenario::run_direct(s, options);
     s.initial.target_offset.x() = -s.initial.target_offset.x();

@@ -25,7 +25,7 @@ Totals total_momentum(const plant::RobotModel& model, const plant::PlantState& x
 
 TEST(DirectCase3, ImpactsOnBothArmsReduceTheSpin) {
   // Run on past the outcome: the friction of the impacts is what brakes the spin.
-  const direct::Scenario scenario = direct::Scenario::paper(65.0, 7.0, 0.25);
+  const direct::Setup scenario = direct::Setup::paper(65.0, 7.0, 0.25);
   RunOptions options;
   options.rules.end_time = 2.0;
   options.stop_when_decided = false;
@@ -39,7 +39,7 @@ TEST(DirectCase3, ImpactsOnBothArmsReduceTheSpin) {
 
 TEST(DirectCase3, FirstContactComesWhenTheGapIsClosedAtVh) {
   // docs/MODEL.md §2: hand 2's gap of 0.0452 m less the start's offset, closed at 0.25 m/s.
-  const direct::Scenario scenario = direct::Scenario::paper(65.0, 7.0, 0.25);
+  const direct::Setup scenario = direct::Setup::paper(65.0, 7.0, 0.25);
   RunOptions options;
   options.rules.end_time = 0.5;
   double first_contact = -1.0;
@@ -55,7 +55,7 @@ TEST(DirectCase3, ContactForcesAreInternalSoTotalMomentumIsConserved) {
   // Contact wrenches are equal and opposite and held over each step, and joint torques are
   // internal: total linear momentum of robot + target stays constant through every impact.
   // The moment arms move within a step, so angular momentum is conserved to O(h) only.
-  const direct::Scenario scenario = direct::Scenario::paper(65.0, 7.0, 0.25);
+  const direct::Setup scenario = direct::Setup::paper(65.0, 7.0, 0.25);
   const plant::RobotModel model(scenario.plant);
   RunOptions options;
   options.rules.end_time = 3.0;
@@ -84,7 +84,7 @@ TEST(DirectCase3, ContactForcesAreInternalSoTotalMomentumIsConserved) {
 TEST(DirectCase3, ASignalThatIsNotFiniteEndsTheRunNamingItAndTheTime) {
   // The summarizer does not check its signals again: the run loop checks every channel of
   // every sample before the capture monitor sees it.
-  direct::Scenario scenario = direct::Scenario::paper(65.0, 7.0, 0.25);
+  direct::Setup scenario = direct::Setup::paper(65.0, 7.0, 0.25);
   scenario.initial.target_velocity = {1e200, 0.0};
   // The order-4 table integrates this start and a channel overflows; the default
   // Bogacki-Shampine refuses it at t = 0 (test_run_checks.cpp), before any channel can.

@@ -73,8 +73,8 @@ std::string without_wall_time(const std::string& table) {
 
 void set(RunSpec& spec, std::string_view name, double value) { parameter_table().at(name).set(spec, value); }
 
-direct::Scenario scenario_of(const RunSpec& spec) {
-  return direct::Scenario::of(spec.settings, spec.communication_step, spec.contact_step);
+direct::Setup scenario_of(const RunSpec& spec) {
+  return direct::Setup::of(spec.settings, spec.communication_step, spec.contact_step);
 }
 
 SweepSettings small_sweep(const std::filesystem::path& out, unsigned jobs, const std::string& grid) {

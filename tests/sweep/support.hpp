@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "dualcap/direct/scenario.hpp"
+#include "dualcap/direct/setup.hpp"
 #include "dualcap/sweep/sweep_runner.hpp"
 
 namespace dualcap::sweep::support {
@@ -18,7 +18,7 @@ namespace dualcap::sweep::support {
 // The spec's parameter NAME set through the parameter table (with its mirrors and checks).
 void set(RunSpec& spec, std::string_view name, double value);
 // The libraries' structs the in-process engine runs `spec` with.
-[[nodiscard]] direct::Scenario scenario_of(const RunSpec& spec);
+[[nodiscard]] direct::Setup scenario_of(const RunSpec& spec);
 
 // A fresh directory under $TMPDIR (or /tmp), removed with everything in it at the end.
 class ScratchDir {

@@ -86,7 +86,7 @@ TEST(CaseCommand, WritesTrajectorySummaryAndFigures) {
   // The outcome (through the FMUs, the default engine) is the one the in-process path gives for
   // Case 3, computed here independently of the command; the angular velocities to round-off.
   const scenario::RunSummary expected =
-      scenario::run_direct(direct::Scenario::paper(65.0, 7.0, 0.25), scenario::RunOptions{});
+      scenario::run_direct(direct::Setup::paper(65.0, 7.0, 0.25), scenario::RunOptions{});
   const std::string summary = support::read_text(dir / "c3/summary.json");
   const std::string reference = scenario::to_json(expected);
   for (const char* exact : {"outcome", "reason", "decided_time", "capture_time", "end_time", "impacts"}) {

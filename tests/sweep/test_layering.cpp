@@ -94,7 +94,7 @@ TEST(Layering, SweepsAndTheReproductionReachNoPhysicsHeaderButThroughTheEngines)
 
 TEST(Layering, TheCheckFindsThePhysicsTheEnginesInclude) {
   // The resolver follows includes through other libraries' headers: the in-process engine reaches
-  // the controller through direct/scenario.hpp.
+  // the controller through direct/setup.hpp.
   const auto files = reached(kSource / "master/capture/sweep/src/direct_engine.cpp", include_roots());
   EXPECT_TRUE(files.count(fs::canonical(kSource / "controller/include/dualcap/controller/capture_controller.hpp")) == 1);
 }

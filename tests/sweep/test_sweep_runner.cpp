@@ -52,7 +52,7 @@ TEST(Sweep, EachRowIsTheOutcomeOfItsParametersRunAlone) {
     ASSERT_EQ(f.size(), 19u) << lines[i];
     EXPECT_EQ(std::stoul(f[0]), i - 1);  // sorted by run id
     // The same point run here, through the lead's API directly.
-    direct::Scenario s = direct::Scenario::paper(std::stod(f[1]), std::stod(f[2]), std::stod(f[3]));
+    direct::Setup s = direct::Setup::paper(std::stod(f[1]), std::stod(f[2]), std::stod(f[3]));
     s.control.grasp.rule = controller::CaptureRule::simultaneous_touch;  // as the small sweep
     s.initial.target_offset = Vec2::Zero();
     scenario::RunOptions options;

@@ -94,7 +94,7 @@ Deviation deviation_from_direct(const System& system, CouplingAlgorithm algorith
   Observer* observers[] = {&cosimulation};
   (void)run(simulation, settings, observers);
 
-  direct::InProcessSimulation in_process(direct::Scenario::paper(65.0, 7.0, 0.25));
+  direct::InProcessSimulation in_process(direct::Setup::paper(65.0, 7.0, 0.25));
   Recorder direct;
   observers[0] = &direct;
   (void)run(in_process, settings, observers);

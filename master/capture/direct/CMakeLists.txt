@@ -2,7 +2,7 @@
 # quick library-level runs (same sample-and-hold and order as the co-simulation), stepped by the
 # master's loop like the capture system.
 add_library(dualcap_direct STATIC
-  src/scenario.cpp
+  src/setup.cpp
   src/unit_parameters.cpp
   src/direct_simulation.cpp
   src/in_process_simulation.cpp

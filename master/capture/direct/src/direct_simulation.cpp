@@ -3,13 +3,13 @@
 namespace dualcap::direct {
 
 namespace {
-const Scenario& validated(const Scenario& s) {
+const Setup& validated(const Setup& s) {
   s.validate();
   return s;
 }
 }  // namespace
 
-DirectSimulation::DirectSimulation(const Scenario& scenario, ContactCoupling coupling)
+DirectSimulation::DirectSimulation(const Setup& scenario, ContactCoupling coupling)
     : scenario_(validated(scenario)),
       base_(scenario.base_geometry()),
       plant_(scenario.plant, scenario.integrator),

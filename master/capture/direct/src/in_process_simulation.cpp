@@ -7,7 +7,7 @@
 
 namespace dualcap::direct {
 
-InProcessSimulation::InProcessSimulation(const Scenario& scenario, ContactCoupling coupling)
+InProcessSimulation::InProcessSimulation(const Setup& scenario, ContactCoupling coupling)
     : sim_(scenario, coupling), contact_step_(scenario.contact_step) {
   for (std::size_t i = 0; i < kCaptureChannelCount; ++i) {
     const CaptureChannel c = capture_channel(i);

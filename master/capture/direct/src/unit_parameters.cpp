@@ -1,5 +1,5 @@
 // The capture system's unit parameters from the libraries' tables, and the binding of each onto
-// the in-process engine's Scenario through the same tables.
+// the in-process engine's Setup through the same tables.
 #include "dualcap/direct/unit_parameters.hpp"
 
 #include <algorithm>
@@ -9,7 +9,7 @@
 
 #include "dualcap/contact/parameter_fields.hpp"
 #include "dualcap/controller/parameter_fields.hpp"
-#include "dualcap/direct/scenario.hpp"
+#include "dualcap/direct/setup.hpp"
 #include "dualcap/field_error.hpp"
 #include "dualcap/master/model/value_text.hpp"
 #include "dualcap/plant/parameter_fields.hpp"
@@ -17,22 +17,22 @@
 namespace dualcap::direct {
 namespace {
 
-// One unit parameter with its place on a Scenario.
+// One unit parameter with its place on a Setup.
 struct Binding {
   UnitParameter parameter;
   std::string library_field;  // the field its library's validate() names
   int part = 0;               // which validate() checks it (Part)
-  std::function<double(const Scenario&)> get;
-  std::function<void(Scenario&, double)> set;
+  std::function<double(const Setup&)> get;
+  std::function<void(Setup&, double)> set;
 };
 
-// The validate() calls of a Scenario, each with the unit parameters it checks.
+// The validate() calls of a Setup, each with the unit parameters it checks.
 enum Part : int { robot, initial, solver, contact_law, base, control };
 
 class Bindings {
  public:
   Bindings() {
-    const Scenario defaults = Scenario::of_defaults();
+    const Setup defaults = Setup::of_defaults();
     add("plant.", plant::robot_parameter_fields(), Part::robot, [](auto& s) -> auto& { return s.plant; });
     add("plant.", plant::target_inertia_fields(), Part::robot, [](auto& s) -> auto& { return s.plant; });
     add("plant.", plant::initial_condition_fields(), Part::initial, [](auto& s) -> auto& { return s.initial; });
@@ -62,8 +62,8 @@ class Bindings {
       const auto [first, fresh] = first_of_.emplace(f.name, p.name);
       if (!fresh) p.copy_of = first->second;
       rows_.push_back({std::move(p), f.library_field, part,
-                       [get = f.get, access](const Scenario& s) { return get(access(s)); },
-                       [set = f.set, access](Scenario& s, double v) { set(access(s), v); }});
+                       [get = f.get, access](const Setup& s) { return get(access(s)); },
+                       [set = f.set, access](Setup& s, double v) { set(access(s), v); }});
     }
   }
 
@@ -107,28 +107,28 @@ std::optional<std::size_t> find_unit_parameter(std::string_view name) noexcept {
   return static_cast<std::size_t>(it - all.begin());
 }
 
-Settings default_settings() { return settings_of(Scenario::of_defaults()); }
+Settings default_settings() { return settings_of(Setup::of_defaults()); }
 
-Settings settings_of(const Scenario& scenario) {
+Settings settings_of(const Setup& scenario) {
   Settings out;
   for (const Binding& b : bindings().rows()) out.push_back({b.parameter.name, b.get(scenario)});
   return out;
 }
 
 Settings paper_settings(double tracking_angle_deg, double speed_ratio, double approach_speed) {
-  return settings_of(Scenario::paper(tracking_angle_deg, speed_ratio, approach_speed));
+  return settings_of(Setup::paper(tracking_angle_deg, speed_ratio, approach_speed));
 }
 
-Scenario Scenario::of_defaults() {
-  Scenario s;
+Setup Setup::of_defaults() {
+  Setup s;
   s.initial = plant::default_initial_conditions();
   s.propagate_geometry();
   return s;
 }
 
-Scenario Scenario::of(std::span<const Setting> settings, double communication_step, double contact_step) {
+Setup Setup::of(std::span<const Setting> settings, double communication_step, double contact_step) {
   const auto& rows = bindings().rows();
-  Scenario s = of_defaults();
+  Setup s = of_defaults();
   s.communication_step = communication_step;
   s.contact_step = contact_step;
   std::vector<const Setting*> copies;
@@ -157,7 +157,7 @@ Scenario Scenario::of(std::span<const Setting> settings, double communication_st
 }
 
 void validate(std::span<const Setting> settings, double communication_step, double contact_step) {
-  const Scenario s = Scenario::of(settings, communication_step, contact_step);
+  const Setup s = Setup::of(settings, communication_step, contact_step);
   checked(Part::robot, [&] { s.plant.validate(); });
   checked(Part::solver, [&] { s.integrator.validate(); });
   checked(Part::contact_law, [&] { s.contact.validate(); });

@@ -9,7 +9,7 @@ namespace dualcap::scenario {
 
 namespace {
 
-CouplingMetrics measure(const direct::Scenario& scenario, direct::ContactCoupling coupling,
+CouplingMetrics measure(const direct::Setup& scenario, direct::ContactCoupling coupling,
                         double end_time) {
   RunOptions options;
   options.rules.end_time = end_time;
@@ -42,7 +42,7 @@ MetricErrors compare(const CouplingMetrics& ref, const CouplingMetrics& m) {
   return e;
 }
 
-direct::Scenario reference_of(direct::Scenario s, double controller_step, double tolerance) {
+direct::Setup reference_of(direct::Setup s, double controller_step, double tolerance) {
   s.communication_step = controller_step;
   s.contact_step = 0.0;
   s.integrator = reference_integrator(s.integrator, tolerance);
@@ -58,7 +58,7 @@ plant::IntegratorSettings reference_integrator(plant::IntegratorSettings setting
   return settings;
 }
 
-CouplingStudy measure_coupling_error(const direct::Scenario& scenario,
+CouplingStudy measure_coupling_error(const direct::Setup& scenario,
                                      const CouplingStudySettings& settings) {
   CouplingStudy study;
   study.reference_step = settings.reference_step;
@@ -66,7 +66,7 @@ CouplingStudy measure_coupling_error(const direct::Scenario& scenario,
                             direct::ContactCoupling::continuous, settings.end_time);
 
   auto run = [&](double step, double contact_step) {
-    direct::Scenario s = scenario;
+    direct::Setup s = scenario;
     s.communication_step = step;
     s.contact_step = contact_step;
     CouplingRun r{step, contact_step, measure(s, direct::ContactCoupling::sampled, settings.end_time), {}, {}};

@@ -1,6 +1,6 @@
 #include "dualcap/sweep/direct_engine.hpp"
 
-#include "dualcap/direct/scenario.hpp"
+#include "dualcap/direct/setup.hpp"
 #include "dualcap/scenario/direct_run.hpp"
 
 namespace dualcap::sweep {
@@ -8,7 +8,7 @@ namespace dualcap::sweep {
 scenario::RunSummary DirectEngine::run(const RunSpec& spec, RunObserver* observer) {
   spec.validate();
   // The libraries' structs set from the names, through the tables the FMUs declare from.
-  const direct::Scenario scenario = direct::Scenario::of(spec.settings, spec.communication_step, spec.contact_step);
+  const direct::Setup scenario = direct::Setup::of(spec.settings, spec.communication_step, spec.contact_step);
   return scenario::run_direct(scenario, spec.options, scenario::trajectory_points(scenario.plant, observer));
 }
 

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "dualcap/direct/capture_channels.hpp"
-#include "dualcap/direct/scenario.hpp"
+#include "dualcap/direct/setup.hpp"
 #include "dualcap/master/ssp/system_package.hpp"
 #include "dualcap/master/system/system.hpp"
 #include "dualcap/master/system/system_simulation.hpp"
@@ -63,7 +63,7 @@ scenario::RunSummary FmuEngine::run(const RunSpec& spec, RunObserver* observer) 
   spec.validate();
   // The outcome rules and the drawing of the robot read the robot's geometry and the grasp rule
   // off the same settings.
-  const direct::Scenario s = direct::Scenario::of(spec.settings, spec.communication_step, spec.contact_step);
+  const direct::Setup s = direct::Setup::of(spec.settings, spec.communication_step, spec.contact_step);
   if (spec.options.coupling != direct::ContactCoupling::sampled) {
     throw std::invalid_argument("the FMU engine couples by sample and hold only");
   }

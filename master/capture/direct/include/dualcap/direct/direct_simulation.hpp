@@ -7,7 +7,7 @@
 #include <array>
 
 #include "dualcap/direct/contact_coupling.hpp"
-#include "dualcap/direct/scenario.hpp"
+#include "dualcap/direct/setup.hpp"
 
 namespace dualcap::direct {
 
@@ -23,7 +23,7 @@ struct StepSignals {
 
 class DirectSimulation {
  public:
-  explicit DirectSimulation(const Scenario& scenario,
+  explicit DirectSimulation(const Setup& scenario,
                             ContactCoupling coupling = ContactCoupling::sampled);
   DirectSimulation(const DirectSimulation&) = delete;  // the plant holds a pointer to contact_law_
   DirectSimulation& operator=(const DirectSimulation&) = delete;
@@ -57,7 +57,7 @@ class DirectSimulation {
                          plant::PlantInputs& inputs,
                          std::array<contact::ContactResult, 2>& results) const;
 
-  Scenario scenario_;
+  Setup scenario_;
   contact::BaseGeometry base_;
   plant::PlantIntegrator plant_;
   controller::CaptureController controller_;

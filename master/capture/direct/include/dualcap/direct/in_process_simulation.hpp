@@ -4,7 +4,7 @@
 // engines. After a step t_n -> t_{n+1} the plant's channels hold its state at t_{n+1}, the
 // contact's and the controller's what they computed at t_n: an FMU reports its outputs after
 // stepping from t_n. While a hand is in contact by the flags last reported, a step is cut into
-// sub-steps of Scenario::contact_step (master::SubSteps), as the system's StepRefinement does on
+// sub-steps of Setup::contact_step (master::SubSteps), as the system's StepRefinement does on
 // the same flags.
 #pragma once
 
@@ -20,7 +20,7 @@ namespace dualcap::direct {
 
 class InProcessSimulation final : public master::Simulation {
  public:
-  explicit InProcessSimulation(const Scenario& scenario, ContactCoupling coupling = ContactCoupling::sampled);
+  explicit InProcessSimulation(const Setup& scenario, ContactCoupling coupling = ContactCoupling::sampled);
 
   [[nodiscard]] std::span<const master::Channel> channels() const override { return channels_; }
   [[nodiscard]] bool can_handle_variable_step() const override { return true; }

@@ -5,7 +5,7 @@
 #include <optional>
 #include <vector>
 
-#include "dualcap/direct/scenario.hpp"
+#include "dualcap/direct/setup.hpp"
 
 namespace dualcap::scenario {
 
@@ -54,7 +54,7 @@ struct CouplingStudySettings {
 plant::IntegratorSettings reference_integrator(plant::IntegratorSettings settings, double tolerance);
 
 // Throws std::runtime_error when a run fails or never completes a first impact.
-CouplingStudy measure_coupling_error(const direct::Scenario& scenario,
+CouplingStudy measure_coupling_error(const direct::Setup& scenario,
                                      const CouplingStudySettings& settings);
 
 // log2(e_coarse / e_fine) for steps halving: the observed order of convergence.

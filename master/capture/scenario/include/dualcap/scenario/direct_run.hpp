@@ -2,12 +2,12 @@
 // (direct::InProcessSimulation), through the one capture run (capture_run.hpp).
 #pragma once
 
-#include "dualcap/direct/scenario.hpp"
+#include "dualcap/direct/setup.hpp"
 #include "dualcap/scenario/capture_run.hpp"
 
 namespace dualcap::scenario {
 
 // Throws std::runtime_error with the integrator's message if the plant fails.
-RunSummary run_direct(const direct::Scenario& scenario, const RunOptions& options, const PointObserver& points = {});
+RunSummary run_direct(const direct::Setup& scenario, const RunOptions& options, const PointObserver& points = {});
 
 }  // namespace dualcap::scenario

@@ -9,7 +9,7 @@
 
 namespace dualcap::direct {
 
-struct Scenario {
+struct Setup {
   plant::PlantParameters plant = plant::PlantParameters::paper();
   plant::IntegratorSettings integrator{};
   contact::ContactParameters contact{};
@@ -24,13 +24,13 @@ struct Scenario {
   double contact_step = 0.0;  // s
 
   // The units' defaults (unit_parameters()' starts).
-  static Scenario of_defaults();
+  static Setup of_defaults();
   // The units' defaults with `settings` applied through the libraries' parameter tables. A copy
   // (UnitParameter::copy_of) must equal what it copies: std::invalid_argument otherwise, and for
   // a name the system does not have. Not validated.
-  static Scenario of(std::span<const Setting> settings, double communication_step, double contact_step);
+  static Setup of(std::span<const Setting> settings, double communication_step, double contact_step);
   // The paper's parameter triple (Sec. 6): theta_h in degrees, K_h, V_h in m/s.
-  static Scenario paper(double tracking_angle_deg, double speed_ratio, double approach_speed);
+  static Setup paper(double tracking_angle_deg, double speed_ratio, double approach_speed);
 
   // Geometry that more than one unit needs (tip and target radii, base size) is owned by the
   // plant parameters; this copies it into the contact and controller parameters.
@@ -41,6 +41,6 @@ struct Scenario {
 };
 
 // A value for every unit parameter, read off `scenario` through the parameter tables.
-[[nodiscard]] Settings settings_of(const Scenario& scenario);
+[[nodiscard]] Settings settings_of(const Setup& scenario);
 
 }  // namespace dualcap::direct

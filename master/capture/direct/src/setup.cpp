@@ -1,4 +1,4 @@
-#include "dualcap/direct/scenario.hpp"
+#include "dualcap/direct/setup.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -7,8 +7,8 @@
 
 namespace dualcap::direct {
 
-Scenario Scenario::paper(double tracking_angle_deg, double speed_ratio, double approach_speed) {
-  Scenario s = of_defaults();
+Setup Setup::paper(double tracking_angle_deg, double speed_ratio, double approach_speed) {
+  Setup s = of_defaults();
   s.control.tracking.tracking_angle = tracking_angle_deg * std::numbers::pi / 180.0;
   s.control.tracking.speed_ratio = speed_ratio;
   s.control.approach_speed = approach_speed;
@@ -17,14 +17,14 @@ Scenario Scenario::paper(double tracking_angle_deg, double speed_ratio, double a
   return s;
 }
 
-void Scenario::propagate_geometry() {
+void Setup::propagate_geometry() {
   contact.tip_radius = plant.tip_radius;
   contact.target_radius = plant.target.radius;
   base = {plant.base.width, plant.base.depth};
   control.tracking.target_radius = plant.target.radius;
 }
 
-void Scenario::validate() const {
+void Setup::validate() const {
   plant.validate();
   integrator.validate();
   contact.validate();
