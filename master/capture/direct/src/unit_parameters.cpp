@@ -17,17 +17,17 @@
 namespace dualcap::direct {
 namespace {
 
+// The validate() calls of a Setup, each with the unit parameters it checks.
+enum class Part { robot, initial, solver, contact_law, base, control };
+
 // One unit parameter with its place on a Setup.
 struct Binding {
   UnitParameter parameter;
   std::string library_field;  // the field its library's validate() names
-  int part = 0;               // which validate() checks it (Part)
+  Part part = Part::robot;    // which validate() checks it
   std::function<double(const Setup&)> get;
   std::function<void(Setup&, double)> set;
 };
-
-// The validate() calls of a Setup, each with the unit parameters it checks.
-enum Part : int { robot, initial, solver, contact_law, base, control };
 
 class Bindings {
  public:
