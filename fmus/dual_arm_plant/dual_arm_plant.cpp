@@ -6,7 +6,6 @@
 
 namespace dualcap::fmus {
 
-
 namespace {
 
 constexpr const char* kAxis[] = {"x", "y"};
