@@ -67,6 +67,8 @@ class TextOut {
   void flush() { write_block(); }
   // flush(), then fflush of the stream; for a stream the caller does not close.
   void flush_stream();
+  // True when every row is written as it ends: the target is not a regular file.
+  [[nodiscard]] bool each_row() const noexcept { return each_row_; }
 
  private:
   void put_large(std::string_view text);
