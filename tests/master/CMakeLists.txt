@@ -77,6 +77,16 @@ target_compile_definitions(master_tests PRIVATE
   DAHLQUIST_BINARY="$<TARGET_FILE:test_fmu_dahlquist>"
   DAHLQUIST_NO_DO_STEP_BINARY="$<TARGET_FILE:test_fmu_dahlquist_no_do_step>")
 
+# The results CSV written beside the run (a writer thread): its own executable, so that the
+# ThreadSanitizer tree (.ci/sanitizers) builds and runs it without the rest of the master's tests.
+dualcap_add_test(master_writer_thread_tests
+  SOURCES
+    support/scratch_dir.cpp
+    test_csv_writer_threads.cpp
+  LIBS dualcap::master)
+target_include_directories(master_writer_thread_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(master_writer_thread_tests PRIVATE TEST_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/scratch")
+
 # The hand-written modelDescription.xml of every test FMU is valid against the FMI 2.0.5 XSD.
 set(test_fmus ${CMAKE_CURRENT_SOURCE_DIR}/test_fmus)
 dualcap_add_schema_test(master.test_fmus_validate_against_fmi2_schema
