@@ -21,7 +21,6 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <set>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -243,10 +242,13 @@ TEST(CsvWriterThread, AFailedRunKeepsAllItsRowsBeside) {
   EXPECT_TRUE(testing::read_text(scratch.path() / "out.failed.csv") == written_on_the_run_thread(channels, 3000));
 }
 
-std::set<long> thread_ids() {
-  std::set<long> ids;
+// The threads of this process named `name` (/proc/self/task/TID/comm).
+std::vector<long> threads_named(std::string_view name) {
+  std::vector<long> ids;
   for (const auto& entry : std::filesystem::directory_iterator("/proc/self/task")) {
-    ids.insert(std::stol(entry.path().filename().string()));
+    std::ifstream comm(entry.path() / "comm");
+    std::string line;
+    if (std::getline(comm, line) && line == name) ids.push_back(std::stol(entry.path().filename().string()));
   }
   return ids;
 }
@@ -266,14 +268,11 @@ TEST(CsvWriterThread, TheWriterThreadBlocksTheEndingSignalsAndEndsWithTheRun) {
   testing::ScratchDir scratch("csv-thread");
   sigset_t before;
   pthread_sigmask(SIG_SETMASK, nullptr, &before);
-  const auto threads_before = thread_ids();
+  ASSERT_TRUE(threads_named(CsvWriter::kThreadName).empty());
   CsvWriter writer(scratch.path() / "out.csv");
   const std::vector<Channel> channels{{"a", VariableType::Real, "", 0}};
   writer.on_start(channels);
-  std::vector<long> started;
-  for (const long id : thread_ids()) {
-    if (threads_before.count(id) == 0) started.push_back(id);
-  }
+  const std::vector<long> started = threads_named(CsvWriter::kThreadName);
   ASSERT_EQ(started.size(), 1u);
   // pthread_create starts a thread with every signal blocked and sets the mask it inherits
   // a moment later, from the thread itself.
@@ -296,8 +295,10 @@ TEST(CsvWriterThread, TheWriterThreadBlocksTheEndingSignalsAndEndsWithTheRun) {
   writer.on_step(0.0, Sample{channels, value, {}});
   writer.on_end(0.0, RunEnd::Completed);
   // Joined; the kernel lets the task go a moment after the join returns.
-  while (thread_ids().count(started[0]) != 0 && std::chrono::steady_clock::now() < deadline + std::chrono::seconds(5)) std::this_thread::yield();
-  EXPECT_EQ(thread_ids().count(started[0]), 0u) << "the writer thread outlived on_end";
+  while (!threads_named(CsvWriter::kThreadName).empty() && std::chrono::steady_clock::now() < deadline + std::chrono::seconds(5)) {
+    std::this_thread::yield();
+  }
+  EXPECT_TRUE(threads_named(CsvWriter::kThreadName).empty()) << "the writer thread outlived on_end";
 }
 
 // Writers on several threads at once (a sweep's workers would be), each with its own thread.

@@ -57,6 +57,8 @@ class CsvWriter::WriterThread {
       throw;
     }
     pthread_sigmask(SIG_SETMASK, &previous, nullptr);
+    // Named for top -H, gdb and the tests (at most 15 characters).
+    pthread_setname_np(thread_.native_handle(), kThreadName);
   }
 
   // Without finish(): the rows not yet written are dropped (the block being written is

@@ -4,6 +4,8 @@
 // a full disk or a closed reader ends the run. A target that is not a regular file (a pipe, a
 // terminal, a FIFO, a device) is written at the end of every row instead: a closed standard
 // output then ends the run at the next row, and a reader sees each row as it is made.
+// One thread at a time: CsvWriter hands its TextOut to its writer thread for the run's rows and
+// takes it back once that thread is joined.
 //
 // Numbers are the shortest text that reads back as the same double (std::to_chars without a
 // precision): exact, locale-independent, and 0.1 stays "0.1".

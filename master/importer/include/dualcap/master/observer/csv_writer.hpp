@@ -44,6 +44,8 @@ class CsvWriter final : public Observer {
   // hundred rows of a hundred channels, so the hand-over costs nothing beside the formatting.
   static constexpr std::size_t kBlocks = 3;
   static constexpr std::size_t kBlockBytes = std::size_t{256} << 10;
+  // The writer thread's name (/proc/PID/task/TID/comm).
+  static constexpr const char* kThreadName = "dualcap-csv";
 
   // Writes to `file` through a temporary beside it (throws std::runtime_error when it cannot).
   explicit CsvWriter(const std::filesystem::path& file);
