@@ -7,6 +7,10 @@
 // Written through master::AtomicFile: the file appears (or replaces an earlier one) at commit()
 // only, or goes to trajectory.failed.csv with commit_failed_run(). A point with an infinite or
 // NaN value ends the run with an error naming the column and the time.
+//
+// Formatted on the run's thread, unlike simulate's CsvWriter to a file: a sweep already runs a
+// case on every core (a writer thread per case would take time from another case), and a
+// trajectory has a row every 5 ms by default, not every step.
 #pragma once
 
 #include <cstdio>
