@@ -19,7 +19,8 @@ namespace {
 // Every signal but the faults: a signal sent to the process is then taken by the run's thread,
 // as it was before there was a writer thread (a command may take its signals there, or wait
 // for them on a thread of its own). A fault cannot be blocked usefully: it is delivered to the
-// thread that makes it.
+// thread that makes it. SIGXFSZ is blocked too: a file past the size limit (RLIMIT_FSIZE) then
+// fails its write with EFBIG, which ends the run with a message, the temporary removed.
 sigset_t signals_the_writer_blocks() {
   sigset_t set;
   sigfillset(&set);
