@@ -66,13 +66,18 @@ struct RowSource {
   }
 };
 
-// `rows` rows into `writer` after on_start, ended with on_end(Completed).
-void write_rows(CsvWriter& writer, const std::vector<Channel>& channels, std::size_t rows) {
+// Rows 0 .. rows - 1 of RowSource into `writer` after on_start, at t = r ms.
+void step_rows(CsvWriter& writer, const std::vector<Channel>& channels, std::size_t rows) {
   RowSource source;
   for (std::size_t r = 0; r < rows; ++r) {
     source.make(r);
     writer.on_step(static_cast<double>(r) * 0.001, Sample{channels, source.numbers, source.views});
   }
+}
+
+// The same, ended with on_end(Completed).
+void write_rows(CsvWriter& writer, const std::vector<Channel>& channels, std::size_t rows) {
+  step_rows(writer, channels, rows);
   writer.on_end(static_cast<double>(rows) * 0.001, RunEnd::Completed);
 }
 
@@ -208,11 +213,7 @@ TEST(CsvWriterThread, UnwindingWithoutOnEndJoinsTheThreadAndLeavesTheFile) {
     try {
       CsvWriter writer(file);
       writer.on_start(channels);
-      RowSource source;
-      for (std::size_t r = 0; r < rows; ++r) {
-        source.make(r);
-        writer.on_step(static_cast<double>(r), Sample{channels, source.numbers, source.views});
-      }
+      step_rows(writer, channels, rows);
       throw std::runtime_error("the run failed");
     } catch (const std::runtime_error&) {
     }
@@ -230,11 +231,7 @@ TEST(CsvWriterThread, AFailedRunKeepsAllItsRowsBeside) {
   {
     CsvWriter writer(file);
     writer.on_start(channels);
-    RowSource source;
-    for (std::size_t r = 0; r < 3000; ++r) {
-      source.make(r);
-      writer.on_step(static_cast<double>(r) * 0.001, Sample{channels, source.numbers, source.views});
-    }
+    step_rows(writer, channels, 3000);
     writer.on_end(2.999, RunEnd::Failed);
     EXPECT_EQ(writer.failed_rows(), scratch.path() / "out.failed.csv");
   }
