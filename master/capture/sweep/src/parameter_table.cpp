@@ -127,9 +127,9 @@ std::string ParameterTable::listing(const RunSpec& defaults) const {
     const char* kind = p.kind == ValueKind::real ? "real" : p.kind == ValueKind::integer ? "integer" : "boolean";
     char value[32];
     std::snprintf(value, sizeof value, "%.10g", p.get(defaults));
-    std::snprintf(line, sizeof line, "%-44s %-10s %-8s %-14s %s\n", p.name.c_str(), p.unit.empty() ? "1" : p.unit.c_str(),
-                  kind, value, p.description.c_str());
-    text += line;
+    std::snprintf(line, sizeof line, "%-44s %-10s %-8s %-14s ", p.name.c_str(), p.unit.empty() ? "1" : p.unit.c_str(),
+                  kind, value);
+    text.append(line).append(p.description).append("\n");  // a description of any length
     const bool mirrored = p.scope == Scope::system && p.writes.size() > 1;
     if (!mirrored && p.scope != Scope::alias) continue;
     std::string also;
