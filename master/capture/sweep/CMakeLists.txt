@@ -6,6 +6,7 @@ add_library(dualcap_sweep STATIC
   src/run_spec.cpp
   src/parameter_table.cpp
   src/capture_parameters.cpp
+  src/design_lines.cpp
   src/grid.cpp
   src/design.cpp
   src/design_text.cpp

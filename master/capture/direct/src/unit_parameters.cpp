@@ -57,7 +57,7 @@ class Bindings {
                       f.kind == FieldKind::real      ? ParameterKind::real
                       : f.kind == FieldKind::integer ? ParameterKind::integer
                                                      : ParameterKind::boolean,
-                      0.0, f.min, f.max, f.rule == FieldRule::positive, f.rule == FieldRule::non_negative, {}};
+                      0.0, f.min, f.max, {}};
       // The first unit to declare a variable name owns the quantity; later ones are its copies.
       const auto [first, fresh] = first_of_.emplace(f.name, p.name);
       if (!fresh) p.copy_of = first->second;
@@ -156,8 +156,8 @@ Setup Setup::of(std::span<const Setting> settings, double communication_step, do
   return s;
 }
 
-void validate(std::span<const Setting> settings, double communication_step, double contact_step) {
-  const Setup s = Setup::of(settings, communication_step, contact_step);
+Setup Setup::validated(std::span<const Setting> settings, double communication_step, double contact_step) {
+  Setup s = of(settings, communication_step, contact_step);
   checked(Part::robot, [&] { s.plant.validate(); });
   checked(Part::solver, [&] { s.integrator.validate(); });
   checked(Part::contact_law, [&] { s.contact.validate(); });
@@ -165,6 +165,11 @@ void validate(std::span<const Setting> settings, double communication_step, doub
   checked(Part::control, [&] { s.control.validate(); });
   checked(Part::initial, [&] { s.initial.validate(); });
   s.validate();
+  return s;
+}
+
+void validate(std::span<const Setting> settings, double communication_step, double contact_step) {
+  (void)Setup::validated(settings, communication_step, contact_step);
 }
 
 }  // namespace dualcap::direct

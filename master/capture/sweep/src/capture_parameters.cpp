@@ -12,15 +12,6 @@
 namespace dualcap::sweep {
 namespace {
 
-ValueKind kind_of(direct::ParameterKind kind) {
-  switch (kind) {
-    case direct::ParameterKind::real: return ValueKind::real;
-    case direct::ParameterKind::integer: return ValueKind::integer;
-    case direct::ParameterKind::boolean: return ValueKind::boolean;
-  }
-  return ValueKind::real;
-}
-
 // The bound a unit declares, checked when the value is set: "0 .. 2", "> 0".
 void check_declared_bounds(const direct::UnitParameter& p, double v) {
   if (p.kind != direct::ParameterKind::real && (v < p.min || v > p.max)) {
@@ -44,7 +35,7 @@ std::vector<Parameter> unit_rows() {
         writes.push_back(units[j].name);
       }
     }
-    rows.push_back({p.name, p.unit, kind_of(p.kind), p.description,
+    rows.push_back({p.name, p.unit, p.kind, p.description,
                     [i](const RunSpec& s) { return s.settings[i].value; },
                     [targets, &p](RunSpec& s, double v) {
                       check_declared_bounds(p, v);

@@ -6,9 +6,10 @@
 namespace dualcap::sweep {
 
 scenario::RunSummary DirectEngine::run(const RunSpec& spec, RunObserver* observer) {
-  spec.validate();
-  // The libraries' structs set from the names, through the tables the FMUs declare from.
-  const direct::Setup scenario = direct::Setup::of(spec.settings, spec.communication_step, spec.contact_step);
+  // The libraries' structs set from the names, through the tables the FMUs declare from, and
+  // checked (RunSpec::validate() without building them twice).
+  const direct::Setup scenario = direct::Setup::validated(spec.settings, spec.communication_step, spec.contact_step);
+  spec.options.rules.validate();
   return scenario::run_direct(scenario, spec.options, scenario::trajectory_points(scenario.plant, observer));
 }
 

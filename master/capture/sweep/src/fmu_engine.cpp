@@ -60,10 +60,10 @@ FmuEngine::FmuEngine(const std::filesystem::path& system_file, bool strict) {
 FmuEngine::~FmuEngine() = default;
 
 scenario::RunSummary FmuEngine::run(const RunSpec& spec, RunObserver* observer) {
-  spec.validate();
-  // The outcome rules and the drawing of the robot read the robot's geometry and the grasp rule
-  // off the same settings.
-  const direct::Setup s = direct::Setup::of(spec.settings, spec.communication_step, spec.contact_step);
+  // The settings checked as RunSpec::validate() does; the outcome rules and the drawing of the
+  // robot read the robot's geometry and the grasp rule off the same structs.
+  const direct::Setup s = direct::Setup::validated(spec.settings, spec.communication_step, spec.contact_step);
+  spec.options.rules.validate();
   if (spec.options.coupling != direct::ContactCoupling::sampled) {
     throw std::invalid_argument("the FMU engine couples by sample and hold only");
   }

@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "dualcap/sweep/design.hpp"
-#include "dualcap/master/model/value_text.hpp"
+#include "design_lines.hpp"
 #include "text.hpp"
 
 namespace dualcap::sweep {
@@ -44,23 +44,11 @@ std::vector<double> range_values(double start, double stop, double step) {
 
 Grid parse_grid(std::string_view content, std::string_view source) {
   Grid grid;
-  int line_number = 0;
-  for (std::string_view line : text::lines(content)) {
-    ++line_number;
-    line = text::trim(line.substr(0, line.find('#')));
-    if (line.empty()) continue;
-    const auto split = master::model::split_assignment(line);
-    if (!split) text::fail_at(source, line_number, "expected NAME = VALUES, got \"" + std::string(line) + "\"");
-    const std::string_view name = split->name;
-    const std::string_view values = text::trim(split->value);
-    GridAxis axis{nullptr, {}, line_number};
+  for (const DesignLine& line : design_lines(content, source, "NAME = VALUES")) {
+    const int line_number = line.number;
+    const std::string_view values = line.value;
+    GridAxis axis{line.parameter, {}, line_number};
     try {
-      axis.parameter = &parameter_table().at(name);
-      for (const GridAxis& other : grid.axes) {
-        if (const auto variable = common_variable(*other.parameter, *axis.parameter)) {
-          throw std::invalid_argument(text::already_set(name, *variable, other.parameter->name, other.line));
-        }
-      }
       const Parameter& parameter = *axis.parameter;
       if (values.find(':') != std::string_view::npos) {
         const auto parts = text::split(values, ':');

@@ -6,7 +6,7 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "dualcap/master/model/value_text.hpp"
+#include "design_lines.hpp"
 #include "text.hpp"
 
 namespace dualcap::sweep {
@@ -61,29 +61,15 @@ double Distribution::draw(std::mt19937_64& rng) const {
 
 std::vector<Distribution> parse_distributions(std::string_view content, std::string_view source) {
   std::vector<Distribution> result;
-  int line_number = 0;
-  for (std::string_view line : text::lines(content)) {
-    ++line_number;
-    line = text::trim(line.substr(0, line.find('#')));
-    if (line.empty()) continue;
-    const auto split = master::model::split_assignment(line);
-    if (!split) text::fail_at(source, line_number, "expected NAME = KIND A B, got \"" + std::string(line) + "\"");
+  for (const DesignLine& line : design_lines(content, source, "NAME = KIND A B")) {
+    const int line_number = line.number;
     Distribution d;
     d.line = line_number;
-    try {
-      d.parameter = &parameter_table().at(split->name);
-    } catch (const std::invalid_argument& e) {
-      text::fail_at(source, line_number, e.what());
-    }
+    d.parameter = line.parameter;
     const Parameter& p = *d.parameter;
     if (p.kind != ValueKind::real) text::fail_at(source, line_number, p.name + " is not a real parameter: it cannot be drawn");
-    for (const Distribution& other : result) {
-      if (const auto variable = common_variable(*other.parameter, *d.parameter)) {
-        text::fail_at(source, line_number, text::already_set(p.name, *variable, other.parameter->name, other.line));
-      }
-    }
     std::vector<std::string_view> words;
-    for (std::string_view w : text::split(text::trim(split->value), ' ')) {
+    for (std::string_view w : text::split(line.value, ' ')) {
       if (!w.empty()) words.push_back(w);
     }
     if (words.empty()) text::fail_at(source, line_number, "no distribution for " + p.name);

@@ -29,6 +29,8 @@ struct Setup {
   // (UnitParameter::copy_of) must equal what it copies: std::invalid_argument otherwise, and for
   // a name the system does not have. Not validated.
   static Setup of(std::span<const Setting> settings, double communication_step, double contact_step);
+  // of(), checked as direct::validate() checks the settings (the refusal named by the parameter).
+  static Setup validated(std::span<const Setting> settings, double communication_step, double contact_step);
   // The paper's parameter triple (Sec. 6): theta_h in degrees, K_h, V_h in m/s.
   static Setup paper(double tracking_angle_deg, double speed_ratio, double approach_speed);
 

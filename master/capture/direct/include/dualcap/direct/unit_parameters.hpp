@@ -29,8 +29,6 @@ struct UnitParameter {
   double start = 0.0;  // the unit's default, its FMU start value
   double min = -std::numeric_limits<double>::infinity();
   double max = std::numeric_limits<double>::infinity();
-  bool positive = false;      // must be > 0
-  bool non_negative = false;  // must be >= 0
   // A unit that declares a variable an earlier unit (plant, contact, controller in that order)
   // declares too, under the same name, declares the same quantity: the robot's mass properties and
   // geometry in plant and controller, the radii and the base size in contact. Such a copy names

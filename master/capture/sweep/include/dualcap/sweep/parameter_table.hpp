@@ -18,15 +18,14 @@
 #include <string_view>
 #include <vector>
 
+#include "dualcap/direct/unit_parameters.hpp"
 #include "dualcap/sweep/run_spec.hpp"
 
 namespace dualcap::sweep {
 
-enum class ValueKind {
-  real,
-  integer,  // a whole number (an enumeration or a count)
-  boolean,  // 0 or 1 (also written false / true)
-};
+// A value's kind as the units declare it: real, integer (a whole number, an enumeration or a
+// count), boolean (0 or 1, also written false / true). Run-level rows are real.
+using ValueKind = direct::ParameterKind;
 
 enum class Scope {
   system,  // a variable of the capture system (name = component.variable), and its mirrors
